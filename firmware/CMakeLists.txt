@@ -1,0 +1,1 @@
+# Firmware: see firmware/README.md

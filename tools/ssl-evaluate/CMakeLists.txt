@@ -1,0 +1,1 @@
+sslkit_tool(ssl-evaluate SOURCES main.cpp DEPS sslkit_core)

@@ -1,0 +1,1 @@
+sslkit_tool(ssl-logcut SOURCES main.cpp DEPS sslkit_core)

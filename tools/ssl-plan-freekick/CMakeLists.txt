@@ -1,0 +1,1 @@
+sslkit_tool(ssl-plan-freekick SOURCES main.cpp DEPS sslkit_core)
