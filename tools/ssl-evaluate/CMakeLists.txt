@@ -1,1 +1,2 @@
-sslkit_tool(ssl-evaluate SOURCES main.cpp DEPS sslkit_core)
+file(GLOB EVALUATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+sslkit_tool(ssl-evaluate SOURCES ${EVALUATE_SOURCES} DEPS sslkit_core)

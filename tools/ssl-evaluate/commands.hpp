@@ -1,0 +1,22 @@
+#pragma once
+// ssl-evaluate's subcommands, one file each (cmd_*.cpp), so each capability
+// stays separate. Every add_* registers its options on `parent` and returns the
+// subcommand and the function that runs it once parsing succeeded.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace sslkit::evaluate {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_generate(CLI::App& parent);  // scenario logs + truth (simulation issue)
+Command add_serve(CLI::App& parent);     // live simulator on loopback (simulation issue)
+Command add_vision(CLI::App& parent);    // score fusion output against truth (vision issue)
+Command add_fit(CLI::App& parent);       // defence models from logs (evaluation issue)
+Command add_run(CLI::App& parent);       // batch free-kick evaluation (evaluation issue)
+Command add_merge(CLI::App& parent);     // merge --shard reports (evaluation issue)
+
+}  // namespace sslkit::evaluate
