@@ -17,7 +17,7 @@ Tool::Tool(int argc, char** argv, ToolInfo info)
     : argc_(argc), argv_(argv), info_(std::move(info)), app_(info_.summary, info_.name) {
   set_tool_name(argc > 0 && argv[0] ? argv[0] : info_.name);
   app_.name(tool_name());
-  app_.set_version_flag("--version", tool_name() + " (sslkit) " + kVersion);
+  app_.set_version_flag("--version", tool_name() + " (sslkit) " + kVersion + "\n");
   if (!info_.examples.empty()) app_.footer("Examples:\n" + info_.examples);
   app_.get_formatter()->column_width(34);
   install_signal_handlers();

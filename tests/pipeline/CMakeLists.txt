@@ -1,0 +1,4 @@
+# Tests that run the real tool binaries. Each tool target is a dependency so the
+# binaries are built before these tests run.
+sslkit_test(test_pipeline_cli SOURCES cli_test.cpp run_tool.cpp DEPS sslkit_core)
+add_dependencies(test_pipeline_cli ssl-vision-fuse ssl-plan-freekick ssl-radio ssl-logcut ssl-evaluate)
