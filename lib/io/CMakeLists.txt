@@ -1,0 +1,3 @@
+sslkit_module(io
+  SOURCES bytes.cpp gzip.cpp log_file.cpp
+  DEPS sslkit_core sslkit_proto ZLIB::ZLIB)
