@@ -1,0 +1,3 @@
+sslkit_module(plan
+  SOURCES maxq.cpp
+  DEPS sslkit_core sslkit_geom)

@@ -1,0 +1,314 @@
+#pragma once
+// A generic MAXQ-OP online planner (Bai, Wu, Chen; the SRC 2017 paper's Algorithms 2 and 3).
+// It knows nothing about soccer: a Domain describes the task graph (primitive and composite,
+// parameterised subtasks), the active/terminal predicates, rewards, the heuristic at the depth
+// limit and the terminal-state distribution of each child; the planner runs the depth-first
+// AND-OR search:
+//   OR  node  EvaluateState(i, s, d): best child k of i, value V(k, s) + C(i, s, k);
+//   AND node  EvaluateCompletion(i, s, k, d): weighted average over the terminal states of k,
+//             each evaluated as EvaluateState(i, s', d with d[i] + 1).
+// Additions over the paper, each optional:
+//   - outcome rewards: a transition may carry a reward (e.g. +1000 for a goal) and a discount;
+//   - weights are self-normalised, so the Domain may return an enumerated distribution or
+//     importance samples (weight = target / proposal likelihood) alike;
+//   - a value cache keyed by (subtask instance, abstracted state), reused only if it was
+//     computed with at least the remaining depth budget and, with probability reuse_prob, so
+//     that a fraction of entries is refreshed (the public Taxi code's rule); the refresh draws
+//     from the planner's seeded Rng, so the search stays deterministic;
+//   - an anytime budget (expanded nodes and/or wall time): once spent, every node that is still
+//     to be expanded returns its heuristic, so a valid best-so-far answer always comes back.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "core/time.hpp"
+
+namespace sslkit::plan {
+
+using TaskId = int;
+
+// One instance of a subtask: the task and a domain-defined parameter (receiver, direction index,
+// target index, ...). Primitive actions are tasks too.
+struct Action {
+  TaskId task = -1;
+  std::int32_t param = 0;
+  bool valid() const { return task >= 0; }
+  friend bool operator==(const Action& a, const Action& b) { return a.task == b.task && a.param == b.param; }
+};
+
+// One terminal state of a child subtask, as EvaluateCompletion averages them.
+template <class S>
+struct Outcome {
+  S state;
+  double weight = 1.0;    // probability, or importance weight; normalised by the planner
+  double reward = 0.0;    // reward of reaching this terminal state (outcome / pseudo-reward)
+  double discount = 1.0;  // gamma^N for the N steps the child took
+};
+
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
+// The problem. S is a copyable state type. All methods must be deterministic given the Rng.
+template <class S>
+class Domain {
+ public:
+  virtual ~Domain() = default;
+  virtual int num_tasks() const = 0;
+  virtual bool is_primitive(TaskId t) const = 0;
+  // Child subtask instances of `a` in state s (parameters expanded). Order matters only for ties
+  // (the first best child wins) and for the anytime budget (earlier children get searched first).
+  virtual void children(const Action& a, const S& s, std::vector<Action>& out) const = 0;
+  // s in S_a (the subtask may run) / s in G_a (the subtask is done).
+  virtual bool active(const Action& a, const S& s) const = 0;
+  virtual bool terminal(const Action& a, const S& s) const = 0;
+  // Expected immediate reward R(s, a) of a primitive.
+  virtual double reward(const Action& a, const S& s) const = 0;
+  // Value estimate of the rest of subtask a from s, used at the depth limit.
+  virtual double heuristic(const Action& a, const S& s) const = 0;
+  // Terminal states of child `a` from s (for a primitive: its successor states). May sample.
+  virtual void terminal_states(const Action& a, const S& s, Rng& rng, std::vector<Outcome<S>>& out) const = 0;
+  // Abstracted-state key for the cache (variables irrelevant to `a` left out); 0 = do not cache.
+  virtual std::uint64_t abstract_key(const Action& a, const S& s) const {
+    (void)a;
+    (void)s;
+    return 0;
+  }
+};
+
+struct MaxqConfig {
+  std::vector<int> depth_limit;     // D[i] per task id; missing entries mean 1
+  std::size_t cache_slots = 1 << 14;  // power of two; 0 disables the cache
+  double cache_reuse_prob = 0.9;    // Taxi rule: 10 % of valid hits are recomputed
+  std::uint64_t max_nodes = 0;      // anytime budget in EvaluateState calls (0 = unlimited)
+  double max_seconds = 0;           // anytime budget in wall time (0 = unlimited; not deterministic)
+  std::uint64_t seed = 1;
+};
+
+constexpr int kMaxBranch = 12;
+
+// The best branch below a subtask: the chosen child at every level down to the primitive.
+struct Branch {
+  std::array<Action, kMaxBranch> steps{};
+  int size = 0;
+  Action primitive() const { return size > 0 ? steps[size - 1] : Action{}; }
+};
+
+struct Evaluation {
+  double value = kNegInf;
+  Branch branch;  // empty when the value is a heuristic, a terminal 0 or -inf
+};
+
+struct MaxqStats {
+  std::uint64_t nodes = 0;         // EvaluateState calls
+  std::uint64_t completions = 0;   // EvaluateCompletion calls
+  std::uint64_t outcomes = 0;      // terminal states evaluated
+  std::uint64_t cache_hits = 0;
+  std::uint64_t heuristic_leaves = 0;
+  bool budget_exhausted = false;
+};
+
+// The value of each child of the root, for "top alternatives".
+struct ChildValue {
+  Action action;
+  double value = kNegInf;
+  Branch branch;
+};
+
+template <class S>
+class MaxqPlanner {
+ public:
+  MaxqPlanner(const Domain<S>& domain, MaxqConfig config)
+      : dom_(domain), cfg_(std::move(config)), rng_(cfg_.seed) {
+    if (cfg_.cache_slots & (cfg_.cache_slots - 1)) cfg_.cache_slots = 1 << 14;
+    cache_.assign(cfg_.cache_slots, CacheEntry{});
+  }
+
+  // Algorithm 2 from the root with an all-zero depth array; records the root children's values.
+  Evaluation plan(const Action& root, const S& s) {
+    start_ns_ = monotonic_ns();
+    stats_ = {};
+    root_children_.clear();
+    ++generation_;  // the cache is per decision: a new state of the world invalidates it
+    rng_.reseed(cfg_.seed);
+    std::vector<int> d(static_cast<std::size_t>(dom_.num_tasks()), 0);
+    return evaluate_state(root, s, d, true);
+  }
+
+  // Evaluates one subtask instance (no root bookkeeping); useful for tests and for refinement.
+  Evaluation evaluate(const Action& task, const S& s) {
+    std::vector<int> d(static_cast<std::size_t>(dom_.num_tasks()), 0);
+    return evaluate_state(task, s, d, false);
+  }
+
+  const MaxqStats& stats() const { return stats_; }
+  const std::vector<ChildValue>& root_children() const { return root_children_; }
+  MaxqConfig& config() { return cfg_; }
+  void reseed(std::uint64_t seed) { cfg_.seed = seed; }
+
+ private:
+  struct CacheEntry {
+    std::uint64_t key = 0;
+    std::uint64_t generation = 0;
+    int depth = 0;  // d[i] at which the value was computed
+    Evaluation eval;
+  };
+
+  int limit(TaskId t) const {
+    auto i = static_cast<std::size_t>(t);
+    return i < cfg_.depth_limit.size() ? cfg_.depth_limit[i] : 1;
+  }
+
+  bool budget_spent() {
+    if (stats_.budget_exhausted) return true;
+    if (cfg_.max_nodes && stats_.nodes >= cfg_.max_nodes) stats_.budget_exhausted = true;
+    // Checking the clock costs ~20 ns; every 64 nodes is plenty.
+    if (cfg_.max_seconds > 0 && (stats_.nodes & 63) == 0 &&
+        ns_to_s(monotonic_ns() - start_ns_) >= cfg_.max_seconds)
+      stats_.budget_exhausted = true;
+    return stats_.budget_exhausted;
+  }
+
+  static std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+    std::uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ull + (a << 6) + (a >> 2));
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return (z ^ (z >> 31)) | 1;  // never 0 (0 marks an empty slot)
+  }
+
+  Evaluation evaluate_state(const Action& a, const S& s, std::vector<int>& d, bool is_root) {
+    ++stats_.nodes;
+    Evaluation out;
+    if (dom_.is_primitive(a.task)) {
+      out.value = dom_.reward(a, s);
+      out.branch.steps[0] = a;
+      out.branch.size = 1;
+      return out;
+    }
+    const bool term = dom_.terminal(a, s);
+    if (!term && !dom_.active(a, s)) return out;  // -inf: outside the subtask's scope
+    if (term) {
+      out.value = 0;
+      return out;
+    }
+    const auto ti = static_cast<std::size_t>(a.task);
+    if (d[ti] >= limit(a.task) || (!is_root && budget_spent())) {
+      ++stats_.heuristic_leaves;
+      out.value = dom_.heuristic(a, s);
+      return out;
+    }
+
+    // Cache lookup by abstracted state.
+    std::uint64_t key = 0;
+    CacheEntry* slot = nullptr;
+    if (!cache_.empty() && !is_root) {
+      std::uint64_t ak = dom_.abstract_key(a, s);
+      if (ak != 0) {
+        key = mix(mix(static_cast<std::uint64_t>(a.task), static_cast<std::uint64_t>(a.param)), ak);
+        slot = &cache_[key & (cache_.size() - 1)];
+        if (slot->key == key && slot->generation == generation_ && slot->depth <= d[ti] &&
+            rng_.chance(cfg_.cache_reuse_prob)) {
+          ++stats_.cache_hits;
+          return slot->eval;
+        }
+      }
+    }
+
+    const auto my_level = static_cast<std::size_t>(level_);
+    dom_.children(a, s, scratch(kid_pool_, level_));
+    ++level_;
+    for (std::size_t ki = 0; ki < kid_pool_[my_level].size(); ++ki) {
+      // Copy: deeper levels may grow kid_pool_ and move this level's vector.
+      const Action k = kid_pool_[my_level][ki];
+      if (!dom_.is_primitive(k.task) && dom_.terminal(k, s)) continue;
+      Evaluation ek = evaluate_state(k, s, d, false);
+      double v = ek.value;
+      if (v != kNegInf) v += evaluate_completion(a, s, k, d);
+      if (is_root) {
+        ChildValue cv{k, v, {}};
+        prepend(cv.branch, k, ek.branch);
+        root_children_.push_back(cv);
+      }
+      if (v > out.value) {
+        out.value = v;
+        prepend(out.branch, k, ek.branch);
+      }
+    }
+    --level_;
+    if (slot) {
+      slot = &cache_[key & (cache_.size() - 1)];
+      slot->key = key;
+      slot->generation = generation_;
+      slot->depth = d[ti];
+      slot->eval = out;
+    }
+    return out;
+  }
+
+  // Algorithm 3 over the child's (weighted or importance-sampled) terminal states.
+  double evaluate_completion(const Action& i, const S& s, const Action& k, std::vector<int>& d) {
+    ++stats_.completions;
+    std::vector<Outcome<S>>& outs = scratch(out_pool_, level_);
+    dom_.terminal_states(k, s, rng_, outs);
+    if (outs.empty()) return 0;  // (outs may dangle below: deeper levels grow the pool)
+    const auto ti = static_cast<std::size_t>(i.task);
+    const int my_level = level_;
+    ++level_;
+    ++d[ti];
+    double sum = 0, wsum = 0;
+    for (std::size_t oi = 0; oi < out_pool_[static_cast<std::size_t>(my_level)].size(); ++oi) {
+      const Outcome<S> o = out_pool_[static_cast<std::size_t>(my_level)][oi];
+      if (o.weight <= 0) continue;
+      ++stats_.outcomes;
+      double v = o.reward + o.discount * evaluate_state(i, o.state, d, false).value;
+      if (v == kNegInf) {
+        // A terminal state outside the parent's scope: the parent cannot follow this child.
+        sum = kNegInf;
+        wsum = 1;
+        break;
+      }
+      sum += o.weight * v;
+      wsum += o.weight;
+    }
+    --d[ti];
+    --level_;
+    return wsum > 0 ? sum / wsum : 0;
+  }
+
+  // Branch of i through child k: [k, k's own branch]; a primitive's branch is itself.
+  void prepend(Branch& out, const Action& k, const Branch& tail) const {
+    out.steps[0] = k;
+    out.size = 1;
+    if (dom_.is_primitive(k.task)) return;
+    for (int j = 0; j < tail.size && out.size < kMaxBranch; ++j) out.steps[out.size++] = tail.steps[j];
+  }
+
+  // Scratch vectors per recursion level, so the search does not allocate per node.
+  template <class T>
+  static std::vector<T>& scratch(std::vector<std::vector<T>>& pool, int level) {
+    if (static_cast<std::size_t>(level) >= pool.size()) pool.resize(static_cast<std::size_t>(level) + 1);
+    auto& v = pool[static_cast<std::size_t>(level)];
+    v.clear();
+    return v;
+  }
+
+  const Domain<S>& dom_;
+  MaxqConfig cfg_;
+  Rng rng_;
+  std::vector<CacheEntry> cache_;
+  std::uint64_t generation_ = 0;
+  std::int64_t start_ns_ = 0;
+  MaxqStats stats_;
+  std::vector<ChildValue> root_children_;
+  std::vector<std::vector<Action>> kid_pool_;
+  std::vector<std::vector<Outcome<S>>> out_pool_;
+  int level_ = 0;
+};
+
+}  // namespace sslkit::plan
+
+#include <string>
+namespace sslkit::plan {
+// One line for logs: "nodes=… completions=… outcomes=… cache_hits=… leaves=… [budget]".
+std::string describe(const MaxqStats& st);
+}  // namespace sslkit::plan
