@@ -1,0 +1,23 @@
+#pragma once
+// Just enough of the protobuf wire format to classify vision packets without
+// parsing them: a cut of a 1 GB log must not build a message per record.
+#include <cstdint>
+#include <string_view>
+
+namespace sslkit::logcut {
+
+struct VisionScan {
+  bool ok = false;             // the bytes are a well-formed message
+  bool has_detection = false;  // wrapper field 1
+  bool has_geometry = false;   // wrapper field 2
+  std::uint32_t camera_id = 0;     // detection field 4
+  double t_capture = 0;            // detection field 2 [s]
+  std::uint32_t balls = 0;         // number of detection field 5 entries
+};
+
+// Scans an SSL_WrapperPacket (log type 4) or a legacy wrapper (type 2): both have
+// detection = 1 and geometry = 2.
+// detection_fields = false looks at the top level only (geometry or not, faster).
+VisionScan scan_vision(std::string_view payload, bool detection_fields = true);
+
+}  // namespace sslkit::logcut
