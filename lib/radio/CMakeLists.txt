@@ -1,2 +1,5 @@
-# Radio: the frame codec shared with the firmware (codec.*, freestanding) and the host sender.
-sslkit_module(radio SOURCES codec.cpp DEPS sslkit_core)
+# Radio: the frame codec shared with the firmware (codec.*, freestanding: keep it free of
+# everything but <cstdint>/<cstddef>/<cstring>) and the host sender engine and transports.
+sslkit_module(radio
+  SOURCES codec.cpp sender.cpp stats.cpp transport.cpp sim_packets.cpp runner.cpp
+  DEPS sslkit_core sslkit_io sslkit_proto Threads::Threads)

@@ -1,1 +1,3 @@
-sslkit_test(test_radio SOURCES codec_test.cpp DEPS sslkit_radio)
+sslkit_test(test_radio
+  SOURCES codec_test.cpp sender_test.cpp transport_test.cpp
+  DEPS sslkit_radio util)
