@@ -12,7 +12,6 @@ namespace fw {
 
 class Hal {
  public:
-  virtual ~Hal() = default;
 
   // Time since reset in milliseconds (SysTick), and a free-running counter for
   // measuring code: CPU cycles (DWT CYCCNT) on silicon; under QEMU emulated
@@ -58,6 +57,11 @@ class Hal {
   virtual void kick_watchdog() = 0;
   // Ends an emulation run with a code (semihosting); no-op on silicon.
   virtual void exit(int code) { (void)code; }
+
+ protected:
+  // Not virtual: HALs are never deleted through a Hal* (no heap), and a
+  // virtual destructor would link operator delete and malloc into the image.
+  ~Hal() = default;
 };
 
 }  // namespace fw
