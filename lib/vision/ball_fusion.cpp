@@ -1,0 +1,354 @@
+#include "vision/ball_fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sslkit::vision {
+
+BallFusion::BallFusion(const BallFusionParams& p, const BallParams& model, const CameraPositions& cams)
+    : p_(p), model_(model), cams_(cams), detector_(p.kick) {}
+
+CameraBallTracker& BallFusion::camera(std::uint32_t id) {
+  for (auto& t : trackers_)
+    if (t->camera() == id) return *t;
+  trackers_.push_back(std::make_unique<CameraBallTracker>(p_.tracker, id));
+  primary_uid_.push_back({id, 0});
+  return *trackers_.back();
+}
+
+BallTrackerStats BallFusion::tracker_stats() const {
+  BallTrackerStats s;
+  for (const auto& t : trackers_) {
+    s.detections += t->stats().detections;
+    s.clutter += t->stats().clutter;
+    s.new_tracks += t->stats().new_tracks;
+    s.evicted += t->stats().evicted;
+  }
+  return s;
+}
+
+Vec2 BallFusion::decel_for(std::uint64_t uid, const Vec2& vel, double dt) const {
+  double a = std::abs(model_.acc_roll);
+  // The kicked primary ball slides until the model's switch speed.
+  if (kick_ && !kick_->info.chip && uid != 0) {
+    for (const auto& pu : primary_uid_)
+      if (pu.second == uid && vel.norm() > model_.k_switch * kick_->info.vel.head<2>().norm())
+        a = std::abs(model_.acc_slide);
+  }
+  const double s = vel.norm();
+  if (s < 1e-6) return Vec2::Zero();
+  const double amax = dt > 0 ? s / dt : a;  // never decelerate past zero
+  return -vel / s * std::min(a, amax);
+}
+
+std::optional<Vec2> BallFusion::expected(double t, std::uint32_t cam) const {
+  if (!has_primary_) return std::nullopt;
+  if (kick_ && kick_->info.chip) {
+    const double tau = t - kick_->info.t_start;
+    const ChipBall& c = kick_->info.trajectory.chip();
+    if (tau >= 0 && c.airborne_at(tau)) {
+      const Vec3 b = c.state_at(tau).pos;
+      return cams_.has(cam) ? project_to_ground(b, cams_.pos(cam), p_.chip.rest_height) : Vec2(b.head<2>());
+    }
+    if (tau >= 0) return c.pos_at(tau);
+  }
+  const double dt = std::clamp(t - primary_seen_, 0.0, 0.3);
+  return Vec2(primary_raw_ + primary_vel_ * dt);
+}
+
+bool BallFusion::merged(double t, Vec2* pos, Vec2* vel, double* newest) const {
+  *newest = -1e300;
+  const BallHypothesis* hs[CameraPositions::kMaxCameras];
+  int n = 0;
+  for (std::size_t i = 0; i < trackers_.size(); ++i) {
+    const std::uint64_t uid = primary_uid_[i].second;
+    if (!uid) continue;
+    for (const auto& h : trackers_[i]->hypotheses())
+      if (h.uid == uid && n < static_cast<int>(CameraPositions::kMaxCameras)) {
+        hs[n++] = &h;
+        *newest = std::max(*newest, h.t);
+      }
+  }
+  double w_sum = 0;
+  Vec2 p = Vec2::Zero(), v = Vec2::Zero();
+  for (int i = 0; i < n; ++i) {
+    const BallHypothesis& h = *hs[i];
+    if (h.t < *newest - p_.merge_window) continue;
+    const double dt = std::max(0.0, t - h.t);
+    const Vec2 acc = decel_for(h.uid, h.vel(), dt);
+    const double w = 1.0 / std::max(h.pos_var_at(t, p_.tracker.sigma_acc), 1e-12);
+    p += w * (h.pos_at(t) + 0.5 * acc * dt * dt);
+    v += w * (h.vel() + acc * dt);
+    w_sum += w;
+  }
+  if (w_sum <= 0) return false;
+  *pos = p / w_sum;
+  *vel = v / w_sum;
+  return pos->allFinite() && vel->allFinite();
+}
+
+void BallFusion::start_kick(const KickEvent& e) {
+  Kick k;
+  k.info.event = e;
+  k.info.t_start = e.t_kick;
+  k.info.pos = e.pos;
+  k.info.vel = Vec3(e.vel.x(), e.vel.y(), 0);
+  const FlatBall f = FlatBall::kicked(e.pos, e.vel, model_);
+  k.info.trajectory = BallTrajectory(f);
+  k.info.t_stop = e.t_kick + f.stop_time();
+  k.info.stop_pos = f.stop_pos();
+  kick_ = std::move(k);
+  ++s_.kicks;
+  // The trackers of the primary ball must not lag behind the kick.
+  for (std::size_t i = 0; i < trackers_.size(); ++i)
+    if (BallHypothesis* h = trackers_[i]->find(primary_uid_[i].second)) {
+      h->x.set_velocity(e.vel.x(), 0.5);
+      h->y.set_velocity(e.vel.y(), 0.5);
+    }
+}
+
+void BallFusion::end_kick() { kick_.reset(); }
+
+void BallFusion::refit_kick() {
+  Kick& k = *kick_;
+  KickInfo& info = k.info;
+  const double t0 = info.event.t_kick;
+  const int n = static_cast<int>(k.samples.size());
+  if (n >= 2 && n <= p_.flat.max_samples) {
+    const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
+    const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
+    FlatKickFit f = fit_flat_kick(k.samples, t0, p0, v0, model_, p_.flat);
+    if (f.ok) k.flat = f;
+  }
+  if (!k.chip_final && n >= p_.chip_min_samples && cams_.count() > 0) {
+    ChipFit c = fit_chip(k.samples, t0, cams_, model_, p_.chip);
+    const bool is_chip = c.ok && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && k.flat.ok &&
+                         c.rms < p_.chip_ratio * k.flat.rms && k.flat.rms > p_.chip_rms_floor;
+    if (is_chip) {
+      k.chip = c;
+      if (!info.chip) ++s_.chips;
+      info.chip = true;
+    } else {
+      info.chip = false;
+    }
+    const double t_last = k.samples.back().t;
+    if (info.chip) {
+      // After the first touchdown the hop model takes over; the fit is frozen.
+      if (t_last > k.chip.t0 + 2 * k.chip.v0.z() / model_.gravity) k.chip_final = true;
+    } else if (t_last - t0 > 0.4) {
+      k.chip_final = true;  // a flat kick: long past any plausible first hop
+    }
+  }
+  if (info.chip && k.chip.ok) {
+    info.t_start = k.chip.t0;
+    info.pos = k.chip.p0;
+    info.vel = k.chip.v0;
+    info.trajectory = BallTrajectory(k.chip.traj);
+    info.rms = k.chip.rms;
+    info.samples = k.chip.n;
+  } else if (k.flat.ok) {
+    info.t_start = k.flat.t0;
+    info.pos = k.flat.p0;
+    info.vel = Vec3(k.flat.v0.x(), k.flat.v0.y(), 0);
+    info.trajectory = BallTrajectory(k.flat.traj);
+    info.rms = k.flat.rms;
+    info.samples = k.flat.n;
+  }
+  info.t_stop = info.t_start + info.trajectory.stop_time();
+  info.stop_pos = info.trajectory.stop_pos();
+}
+
+void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const std::vector<FusedRobot>& robots) {
+  primary_seen_ = t;
+  primary_raw_ = raw;
+  attached_ = false;
+  Vec2 mp, mv;
+  double newest;
+  if (merged(t, &mp, &mv, &newest)) primary_vel_ = mv;
+  if (kick_) {
+    Kick& k = *kick_;
+    if (t - k.info.t_start > p_.kick_max_age || t > k.info.t_stop + 0.5) {
+      end_kick();
+    } else if (t > k.info.event.t_kick) {
+      // A detection far from the fitted path twice in a row: the ball was touched.
+      const double tau = t - k.info.t_start;
+      Vec2 pred = k.info.trajectory.pos_at(std::max(0.0, tau));
+      if (k.info.chip && k.info.trajectory.chip().airborne_at(tau) && cams_.has(cam))
+        pred = project_to_ground(k.info.trajectory.state_at(tau).pos, cams_.pos(cam), p_.chip.rest_height);
+      const bool off = k.samples.size() >= 3 && (pred - raw).norm() > p_.kick_max_rms;
+      k.off_count = off ? k.off_count + 1 : 0;
+      if (k.off_count >= 2) {
+        ++s_.kicks_ended_by_fit;
+        end_kick();
+      } else {
+        k.samples.push_back({t, raw, cam});
+        refit_kick();
+      }
+    }
+  }
+  const bool flying = kick_ && kick_->info.chip && kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start);
+  if (!flying) {
+    if (auto ev = detector_.observe(cam, t, raw, robots)) {
+      start_kick(*ev);
+      kick_->samples.push_back({t, raw, cam});
+    }
+  }
+}
+
+void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& robots) {
+  const double t = f.t;
+  CameraBallTracker& tr = camera(f.camera);
+  std::size_t ci = 0;
+  while (trackers_[ci].get() != &tr) ++ci;
+  tr.expire(t);
+  assoc_.clear();
+  tr.process(t, f.balls, &next_uid_,
+             [this](std::uint64_t uid, const Vec2& vel, double dt) { return decel_for(uid, vel, dt); }, &assoc_);
+  std::uint64_t& puid = primary_uid_[ci].second;
+  if (puid && !tr.find(puid)) puid = 0;
+
+  // Lost: unseen too long and not hidden at a robot.
+  if (has_primary_ && ((!attached_ && t - primary_seen_ > p_.lost_after) ||
+                       (attached_ && t - primary_seen_ > p_.hidden_timeout))) {
+    has_primary_ = false;
+    attached_ = false;
+    for (auto& pu : primary_uid_) pu.second = 0;
+    detector_.reset();
+    end_kick();
+  }
+
+  const BallAssociation* pick = nullptr;
+  if (has_primary_) {
+    Vec2 e = *expected(t, f.camera);
+    if (attached_) {
+      for (const auto& r : robots)
+        if (r.team == att_team_ && r.id == att_id_) e = r.state.pos + rotate(att_offset_, r.state.orientation);
+    }
+    const double unseen = std::max(0.0, t - primary_seen_);
+    const double radius = std::clamp(p_.search_radius + p_.search_speed * std::max(0.0, unseen - 0.02),
+                                     p_.search_radius, p_.search_max);
+    double bd = radius;
+    for (const auto& a : assoc_) {
+      const double d = (a.raw - e).norm();
+      if (a.uid == puid && d < radius) {
+        pick = &a;
+        break;
+      }
+      if (d < bd) bd = d, pick = &a;
+    }
+  } else {
+    // A new primary: the most established hypothesis seen in this frame.
+    std::uint32_t best = 0;
+    for (const auto& a : assoc_) {
+      const BallHypothesis* h = tr.find(a.uid);
+      if (h && h->updates >= static_cast<std::uint32_t>(p_.tracker.mature_updates) && h->updates > best)
+        best = h->updates, pick = &a;
+    }
+    if (pick) {
+      has_primary_ = true;
+      ++s_.primary_changes;
+      for (auto& pu : primary_uid_) pu.second = 0;
+      detector_.reset();
+      end_kick();
+    }
+  }
+  if (pick) {
+    puid = pick->uid;
+    on_primary(f.camera, t, pick->raw, robots);
+  }
+}
+
+void BallFusion::state(double t, const std::vector<FusedRobot>& robots, BallOutput* out) {
+  out->balls.clear();
+  out->kick.reset();
+  if (kick_) out->kick = kick_->info;
+  if (!has_primary_) return;
+  const double unseen = std::max(0.0, t - primary_seen_);
+  FusedBall b;
+  b.last_seen = primary_seen_;
+  bool ok = false;
+  if (kick_ && kick_->info.chip && kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start)) {
+    const BallKinematics k = kick_->info.trajectory.state_at(std::max(0.0, t - kick_->info.t_start));
+    b.pos = k.pos;
+    b.vel = k.vel;
+    b.airborne = true;
+    ok = true;
+  } else {
+    Vec2 pos, vel;
+    double newest;
+    if (merged(t, &pos, &vel, &newest)) {
+      if (unseen > 0.1) {
+        // Unseen for a while: the model carries it (it stops by itself).
+        const double t_seen = primary_seen_ + 0.1;
+        Vec2 p0, v0;
+        double nn;
+        if (merged(t_seen, &p0, &v0, &nn)) {
+          const FlatBall f = FlatBall::rolling(p0, v0, model_);
+          pos = f.pos_at(t - t_seen);
+          vel = f.vel_at(t - t_seen);
+        }
+      }
+      b.pos = Vec3(pos.x(), pos.y(), 0);
+      b.vel = Vec3(vel.x(), vel.y(), 0);
+      ok = true;
+    }
+    // Contact: a ball that vanished next to a robot stays with that robot.
+    if (!attached_ && unseen > p_.occlusion_delay) {
+      const double reach = p_.robot_radius + p_.ball_radius + p_.contact_margin;
+      double bd = reach;
+      for (const auto& r : robots) {
+        const double d = (r.state.pos - primary_raw_).norm();
+        if (d < bd) {
+          bd = d;
+          attached_ = true;
+          att_team_ = r.team;
+          att_id_ = r.id;
+          att_offset_ = rotate(primary_raw_ - r.state.pos, -r.state.orientation);
+        }
+      }
+      if (attached_) ++s_.attached;
+    }
+    if (attached_) {
+      bool found = false;
+      for (const auto& r : robots)
+        if (r.team == att_team_ && r.id == att_id_) {
+          const Vec2 off = rotate(att_offset_, r.state.orientation);
+          const Vec2 p = r.state.pos + off;
+          const Vec2 v = r.state.vel + r.state.omega * Vec2(-off.y(), off.x());
+          b.pos = Vec3(p.x(), p.y(), 0);
+          b.vel = Vec3(v.x(), v.y(), 0);
+          b.attached = true;
+          b.robot_team = r.team;
+          b.robot_id = r.id;
+          found = ok = true;
+        }
+      if (!found) attached_ = false;
+    }
+    if (!attached_ && unseen > p_.lost_after) ok = false;
+  }
+  b.visibility = unseen < 0.03 ? 1.0 : std::clamp(1.0 - (unseen - 0.03) / 0.3, 0.0, 1.0);
+  if (b.attached) b.visibility = std::min(b.visibility, 0.5);
+  if (ok && b.pos.allFinite() && b.vel.allFinite()) out->balls.push_back(b);
+
+  // Further balls: established hypotheses that are not the primary nor duplicates.
+  for (std::size_t i = 0; i < trackers_.size() && static_cast<int>(out->balls.size()) < p_.max_balls; ++i) {
+    for (const auto& h : trackers_[i]->hypotheses()) {
+      if (h.uid == primary_uid_[i].second || t - h.t > 0.1 ||
+          h.updates < static_cast<std::uint32_t>(p_.tracker.mature_updates))
+        continue;
+      const Vec2 p = h.pos_at(t);
+      bool dup = false;
+      for (const auto& o : out->balls) dup = dup || (o.pos.head<2>() - p).norm() < p_.duplicate_dist;
+      if (dup || !p.allFinite() || !h.vel().allFinite()) continue;
+      FusedBall x;
+      x.pos = Vec3(p.x(), p.y(), 0);
+      x.vel = Vec3(h.vel().x(), h.vel().y(), 0);
+      x.visibility = 1;
+      x.last_seen = h.t;
+      out->balls.push_back(x);
+      if (static_cast<int>(out->balls.size()) >= p_.max_balls) break;
+    }
+  }
+}
+
+}  // namespace sslkit::vision

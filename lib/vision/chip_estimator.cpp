@@ -1,0 +1,97 @@
+#include "vision/chip_estimator.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace sslkit::vision {
+namespace {
+
+struct Solve {
+  bool ok = false;
+  Eigen::Matrix<double, 5, 1> th;
+  double rms = 0;
+  int n = 0;
+};
+
+// One linear solve for a fixed kick time; then the true projection error.
+Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraPositions& cams,
+               const BallParams& model, double rest_h, double t_end) {
+  Solve r;
+  const double G = model.gravity;
+  Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
+  Eigen::Matrix<double, 5, 1> b = Eigen::Matrix<double, 5, 1>::Zero();
+  int used = 0;
+  for (int i = 0; i < n; ++i) {
+    const double tau = s[i].t - t0;
+    if (tau < 0 || s[i].t > t_end || !cams.has(s[i].camera)) continue;
+    const Vec3& c = cams.pos(s[i].camera);
+    const double ch = c.z() - rest_h;
+    const Vec2 g = s[i].pos;
+    const Vec2 gc = (g - c.head<2>()) / ch;
+    Eigen::Matrix<double, 2, 5> J;
+    J << 1, 0, tau, 0, tau * gc.x(), 0, 1, 0, tau, tau * gc.y();
+    const Eigen::Vector2d y(g.x() + 0.5 * G * tau * tau * gc.x(), g.y() + 0.5 * G * tau * tau * gc.y());
+    A += J.transpose() * J;
+    b += J.transpose() * y;
+    ++used;
+  }
+  if (used < 4) return r;
+  r.th = A.ldlt().solve(b);
+  if (!r.th.allFinite()) return r;
+  // True ground-projection residual of the fitted parabola.
+  double ss = 0;
+  for (int i = 0; i < n; ++i) {
+    const double tau = s[i].t - t0;
+    if (tau < 0 || s[i].t > t_end || !cams.has(s[i].camera)) continue;
+    const double z = r.th(4) * tau - 0.5 * G * tau * tau;
+    const Vec3 ball(r.th(0) + r.th(2) * tau, r.th(1) + r.th(3) * tau, std::max(0.0, z));
+    ss += (project_to_ground(ball, cams.pos(s[i].camera), rest_h) - s[i].pos).squaredNorm();
+  }
+  r.n = used;
+  r.rms = std::sqrt(ss / used);
+  r.ok = std::isfinite(r.rms);
+  return r;
+}
+
+}  // namespace
+
+ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const CameraPositions& cams,
+                 const BallParams& model, const ChipFitParams& p) {
+  ChipFit f;
+  const int n = std::min(static_cast<int>(s.size()), p.max_samples);
+  if (n < 4) return f;
+  double t_end = 1e300;
+  Solve best;
+  double best_t0 = t0_guess;
+  // Two passes: the second drops samples after the fitted first touchdown.
+  for (int pass = 0; pass < 2; ++pass) {
+    Solve pass_best;
+    double pass_t0 = t0_guess;
+    const int steps = static_cast<int>(std::round(p.t0_search / std::max(p.t0_step, 1e-4)));
+    for (int k = -steps; k <= steps; ++k) {
+      const double t0 = t0_guess + k * p.t0_step;
+      Solve r = solve_at(s, n, t0, cams, model, p.rest_height, t_end);
+      if (r.ok && (!pass_best.ok || r.rms < pass_best.rms)) pass_best = r, pass_t0 = t0;
+    }
+    if (!pass_best.ok) break;
+    best = pass_best;
+    best_t0 = pass_t0;
+    const double vz = best.th(4);
+    if (vz <= 0) break;
+    const double t_land = best_t0 + 2 * vz / model.gravity;
+    if (t_land >= s[n - 1].t) break;  // all samples are in the first hop already
+    t_end = t_land;
+  }
+  if (!best.ok) return f;
+  f.ok = true;
+  f.t0 = best_t0;
+  f.p0 = {best.th(0), best.th(1)};
+  f.v0 = {best.th(2), best.th(3), best.th(4)};
+  f.rms = best.rms;
+  f.n = best.n;
+  if (f.v0.z() > 0) f.traj = ChipBall(f.p0, f.v0, model);
+  return f;
+}
+
+}  // namespace sslkit::vision

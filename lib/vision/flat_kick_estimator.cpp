@@ -1,0 +1,76 @@
+#include "vision/flat_kick_estimator.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace sslkit::vision {
+namespace {
+
+double sum_sq(const std::vector<KickSample>& s, int n, double t0, const Vec2& p0, const Vec2& v0,
+              const BallParams& m) {
+  const FlatBall b = FlatBall::kicked(p0, v0, m);
+  double ss = 0;
+  for (int i = 0; i < n; ++i) ss += (b.pos_at(std::max(0.0, s[i].t - t0)) - s[i].pos).squaredNorm();
+  return ss;
+}
+
+}  // namespace
+
+FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec2& p0_guess,
+                          const Vec2& v0_guess, const BallParams& model, const FlatKickParams& p) {
+  FlatKickFit f;
+  const int n = std::min(static_cast<int>(s.size()), p.max_samples);
+  f.t0 = t0;
+  f.p0 = p0_guess;
+  f.v0 = v0_guess;
+  if (n < 2 || !p0_guess.allFinite() || !v0_guess.allFinite()) return f;
+  Eigen::Vector4d th(p0_guess.x(), p0_guess.y(), v0_guess.x(), v0_guess.y());
+  double cost = sum_sq(s, n, t0, th.head<2>(), th.tail<2>(), model);
+  for (int it = 0; it < p.iterations; ++it) {
+    // Numeric Jacobian: the model is piecewise quadratic, smooth except at the switch.
+    Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d Jtr = Eigen::Vector4d::Zero();
+    const FlatBall b = FlatBall::kicked(th.head<2>(), th.tail<2>(), model);
+    FlatBall bd[4];
+    const double h[4] = {1e-4, 1e-4, 1e-4, 1e-4};
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector4d t2 = th;
+      t2(k) += h[k];
+      bd[k] = FlatBall::kicked(t2.head<2>(), t2.tail<2>(), model);
+    }
+    for (int i = 0; i < n; ++i) {
+      const double tau = std::max(0.0, s[i].t - t0);
+      const Vec2 pi = b.pos_at(tau);
+      const Vec2 r = s[i].pos - pi;
+      Eigen::Matrix<double, 2, 4> J;
+      for (int k = 0; k < 4; ++k) J.col(k) = (bd[k].pos_at(tau) - pi) / h[k];
+      JtJ += J.transpose() * J;
+      Jtr += J.transpose() * r;
+    }
+    JtJ.diagonal() += Eigen::Vector4d::Constant(1e-9);
+    const Eigen::Vector4d step = JtJ.ldlt().solve(Jtr);
+    if (!step.allFinite()) break;
+    // Halve the step until the cost does not grow (the switch makes it non-smooth).
+    double lambda = 1;
+    bool improved = false;
+    for (int k = 0; k < 4; ++k, lambda *= 0.5) {
+      const Eigen::Vector4d cand = th + lambda * step;
+      const double c2 = sum_sq(s, n, t0, cand.head<2>(), cand.tail<2>(), model);
+      if (c2 <= cost) {
+        th = cand, cost = c2, improved = true;
+        break;
+      }
+    }
+    if (!improved || step.norm() < 1e-7) break;
+  }
+  f.p0 = th.head<2>();
+  f.v0 = th.tail<2>();
+  f.n = n;
+  f.rms = std::sqrt(cost / n);
+  f.traj = FlatBall::kicked(f.p0, f.v0, model);
+  f.ok = th.allFinite() && std::isfinite(f.rms);
+  return f;
+}
+
+}  // namespace sslkit::vision

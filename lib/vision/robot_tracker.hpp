@@ -1,0 +1,69 @@
+#pragma once
+// One robot as seen by one camera: constant-velocity Kalman filters for x, y and
+// the orientation (unwrapped, so it is continuous over many turns), with gates
+// on the implied speed and turn rate. The turn-rate gate (30 rad/s x dt, about
+// 0.4 rad at 75 Hz) rejects SSL-Vision's 90-degree pattern misreads.
+#include <cstdint>
+#include <optional>
+
+#include "geom/vec.hpp"
+#include "vision/cv_filter.hpp"
+
+namespace sslkit::vision {
+
+struct RobotTrackerParams {
+  double sigma_pos = 0.0015;     // measurement noise, standard deviation [m]
+  double sigma_orient = 0.01;    // measurement noise, standard deviation [rad]
+  double sigma_acc = 3.0;        // white-noise acceleration, standard deviation [m/s^2]
+  double sigma_alpha = 30.0;     // white-noise angular acceleration, std. dev. [rad/s^2]
+  double init_sigma_vel = 1.0;   // initial velocity uncertainty [m/s]
+  double init_sigma_omega = 5.0; // initial angular-velocity uncertainty [rad/s]
+  double gate_speed = 6.0;       // max implied speed between prediction and detection [m/s]
+  double gate_turn_rate = 30.0;  // max implied turn rate [rad/s]
+  double gate_min_pos = 0.02;    // position gate never smaller than this [m] (noise, tiny dt)
+  double gate_min_orient = 0.15; // orientation gate never smaller than this [rad]
+  int reset_after_rejects = 4;   // consecutive position rejects before re-initialising [1]
+  double reset_min_gap = 0.08;   // ... and at least this long since the last accepted one [s]
+};
+
+// A robot state with uncertainty, at time t.
+struct RobotEstimate {
+  double t = 0;                    // [s]
+  Vec2 pos = Vec2::Zero();         // [m]
+  Vec2 vel = Vec2::Zero();         // [m/s]
+  double orientation = 0;          // [rad], unwrapped (continuous)
+  double omega = 0;                // [rad/s]
+  double pos_var = 1;              // mean position variance per axis [m^2]
+  double orient_var = 1;           // [rad^2]
+  bool has_orientation = false;
+};
+
+enum class RobotUpdate { kAccepted, kRejectedPosition, kRejectedOrientation, kReset, kStale };
+
+class RobotTracker {
+ public:
+  RobotTracker() = default;
+  // From a first detection.
+  RobotTracker(const RobotTrackerParams& p, double t, const Vec2& pos, std::optional<double> orientation);
+  // From an already fused robot (a camera hand-over): continues its motion.
+  RobotTracker(const RobotTrackerParams& p, const RobotEstimate& fused);
+
+  RobotUpdate update(double t, const Vec2& pos, std::optional<double> orientation);
+  // Prediction to t without changing the tracker.
+  RobotEstimate predict(double t) const;
+
+  double last_update() const { return t_; }
+  std::uint32_t updates() const { return updates_; }
+  bool finite() const { return x_.finite() && y_.finite() && th_.finite(); }
+
+ private:
+  const RobotTrackerParams* p_ = nullptr;
+  CvAxis x_, y_, th_;
+  double t_ = 0;
+  double t_accept_ = 0;
+  bool has_orient_ = false;
+  std::uint32_t updates_ = 0;
+  int rejects_ = 0;
+};
+
+}  // namespace sslkit::vision
