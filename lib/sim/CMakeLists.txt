@@ -1,0 +1,3 @@
+sslkit_module(sim
+  SOURCES world.cpp
+  DEPS sslkit_model sslkit_geom sslkit_core sslkit_proto)

@@ -1,0 +1,561 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sslkit.pb.h"
+
+namespace sslkit::sim {
+
+const char* team_name(TeamColor t) { return t == TeamColor::kBlue ? "blue" : "yellow"; }
+
+const char* event_name(EventType e) {
+  switch (e) {
+    case EventType::kKick: return "kick";
+    case EventType::kTouch: return "touch";
+    case EventType::kCapture: return "capture";
+    case EventType::kRelease: return "release";
+    case EventType::kWallBounce: return "wall_bounce";
+    case EventType::kGoal: return "goal";
+    case EventType::kBallOut: return "ball_out";
+    case EventType::kRobotCollision: return "robot_collision";
+  }
+  return "?";
+}
+
+double RobotSpec::front_half_width() const {
+  double c = std::min(center_to_dribbler, radius);
+  return std::sqrt(std::max(0.0, radius * radius - c * c));
+}
+
+Vec2 SimRobot::ball_hold_point(double ball_radius) const {
+  return pos + heading() * (spec->center_to_dribbler + ball_radius);
+}
+
+namespace {
+
+// Local frame of a robot: x forward, y left.
+inline Vec2 to_local(const SimRobot& r, const Vec2& d) {
+  return {d.x() * r.cos_o + d.y() * r.sin_o, -d.x() * r.sin_o + d.y() * r.cos_o};
+}
+inline Vec2 to_global(const SimRobot& r, const Vec2& l) {
+  return {l.x() * r.cos_o - l.y() * r.sin_o, l.x() * r.sin_o + l.y() * r.cos_o};
+}
+
+// Moves v towards target by at most `limit` (vector).
+inline void approach(Vec2& v, const Vec2& target, double limit) {
+  Vec2 dv = target - v;
+  double n2 = dv.squaredNorm();
+  if (n2 <= limit * limit) {
+    v = target;
+  } else {
+    v += dv * (limit / std::sqrt(n2));
+  }
+}
+
+struct Segment {
+  Vec2 a, b;
+};
+
+// Closest point on segment a-b to p.
+inline Vec2 closest_on(const Segment& s, const Vec2& p) {
+  Vec2 ab = s.b - s.a;
+  double len2 = ab.squaredNorm();
+  double t = len2 > 0 ? std::clamp((p - s.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return s.a + t * ab;
+}
+
+}  // namespace
+
+World::World(WorldConfig cfg) : cfg_(std::move(cfg)), t_(cfg_.start_time) {
+  if (!(cfg_.dt > 0) || cfg_.dt > 0.1) throw UsageError("physics step must be in (0, 0.1] s");
+  for (auto& team : index_) team.fill(-1);
+  robots_.reserve(2 * kMaxRobotsPerTeam);
+  sorted_.reserve(2 * kMaxRobotsPerTeam);
+  events_.reserve(64);
+  max_radius_ = std::max(cfg_.robot_blue.radius, cfg_.robot_yellow.radius);
+  traj_t0_ = t_;
+}
+
+int World::add_robot(TeamColor team, std::uint32_t id, const Vec2& pos, double orientation) {
+  if (id >= kMaxRobotsPerTeam)
+    throw UsageError("robot id " + std::to_string(id) + " out of range (0.." +
+                     std::to_string(kMaxRobotsPerTeam - 1) + ")");
+  int& slot = index_[static_cast<int>(team)][id];
+  if (slot < 0) {
+    SimRobot r;
+    r.team = team;
+    r.id = id;
+    r.spec = &spec_of(team);
+    slot = static_cast<int>(robots_.size());
+    robots_.push_back(r);
+  }
+  robots_[slot].present = true;
+  teleport_robot(slot, pos, orientation);
+  sorted_.clear();
+  for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
+    if (robots_[i].present) sorted_.push_back(i);
+  return slot;
+}
+
+int World::find(TeamColor team, std::uint32_t id) const {
+  if (id >= kMaxRobotsPerTeam) return -1;
+  return index_[static_cast<int>(team)][id];
+}
+
+void World::set_present(int index, bool present) {
+  SimRobot& r = robots_[index];
+  if (r.present == present) return;
+  r.present = present;
+  if (!present && ball_.held_by == index) {
+    ball_.held_by = -1;
+    r.dribbling = false;
+    restart_trajectory(false);
+  }
+  sorted_.clear();
+  for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
+    if (robots_[i].present) sorted_.push_back(i);
+}
+
+void World::teleport_robot(int index, const Vec2& pos, double orientation, const Vec2& vel,
+                           double vel_angular) {
+  SimRobot& r = robots_[index];
+  r.pos = pos;
+  r.orientation = wrap_angle(orientation);
+  r.cos_o = std::cos(r.orientation);
+  r.sin_o = std::sin(r.orientation);
+  r.vel = vel;
+  r.vel_angular = vel_angular;
+  r.cmd = SimCommand::stop();
+  r.cmd_time = t_;
+}
+
+void World::set_command(int index, const SimCommand& cmd) {
+  robots_[index].cmd = cmd;
+  robots_[index].cmd_time = t_;
+}
+
+void World::teleport_ball(const Vec3& pos, const Vec3& vel, bool rolling) {
+  if (ball_.held_by >= 0) robots_[ball_.held_by].dribbling = false;
+  ball_.held_by = -1;
+  ball_.pos = pos;
+  ball_.pos.z() = std::max(0.0, pos.z());
+  ball_.vel = vel;
+  out_reported_ = false;
+  last_touch_ = -1;
+  max_z_since_touch_ = ball_.pos.z();
+  restart_trajectory(!rolling);
+}
+
+void World::restart_trajectory(bool sliding, bool first_hop) {
+  traj_ = BallTrajectory::from_state(ball_.pos, ball_.vel, cfg_.ball, sliding, first_hop);
+  traj_t0_ = t_;
+  ball_.at_rest = ball_.pos.z() <= 1e-4 && ball_.vel.squaredNorm() < 1e-12;
+  if (ball_.at_rest) ball_.vel.setZero();
+}
+
+void World::emit(EventType type, int robot) {
+  WorldEvent e;
+  e.type = type;
+  e.t = t_;
+  e.robot = robot;
+  if (robot >= 0) {
+    e.team = robots_[robot].team;
+    e.robot_id = robots_[robot].id;
+  }
+  e.pos = ball_.pos;
+  e.vel = ball_.vel;
+  events_.push_back(e);
+}
+
+void World::step() {
+  events_.clear();
+  const double dt = cfg_.dt;
+  Vec3 before = ball_.pos;
+  step_robots(dt);
+  collide_robots();
+  t_ += dt;
+  ++steps_;
+  step_ball(dt);
+  try_kicks();
+  ball_robot_contacts();
+  ball_walls();
+  check_out_of_play(before);
+}
+
+void World::step_for(double seconds) {
+  auto n = static_cast<std::int64_t>(std::llround(seconds / cfg_.dt));
+  for (std::int64_t i = 0; i < n; ++i) step();
+}
+
+// ---------------------------------------------------------------- robots
+
+void World::step_robots(double dt) {
+  const Field& f = field();
+  for (int i : sorted_) {
+    SimRobot& r = robots_[i];
+    const RobotSpec& s = *r.spec;
+    Vec2 target = r.cmd.vel;
+    double w_target = r.cmd.vel_angular;
+    if (cfg_.command_timeout > 0 && t_ - r.cmd_time > cfg_.command_timeout) {
+      target.setZero();
+      w_target = 0;
+    }
+    if (r.cmd.frame == SimCommand::Frame::kLocal) target = to_global(r, target);
+    double t2 = target.squaredNorm();
+    if (t2 > s.vel_max * s.vel_max) {
+      target *= s.vel_max / std::sqrt(t2);
+      t2 = s.vel_max * s.vel_max;
+    }
+    if (target != r.vel) {
+      double limit = (t2 >= r.vel.squaredNorm() ? s.acc : s.brake) * dt;
+      approach(r.vel, target, limit);
+    }
+    w_target = std::clamp(w_target, -s.vel_angular_max, s.vel_angular_max);
+    if (w_target != r.vel_angular) {
+      double dw = w_target - r.vel_angular, lim = s.acc_angular * dt;
+      r.vel_angular += std::clamp(dw, -lim, lim);
+    }
+    if (r.vel.x() != 0 || r.vel.y() != 0) {
+      r.pos += r.vel * dt;
+      // Field walls: a robot stops at the wall (the carpet ends there).
+      double xw = f.half_length() + f.boundary_width_goal_line - s.radius;
+      double yw = f.half_width() + f.boundary_width - s.radius;
+      if (std::abs(r.pos.x()) > xw) {
+        r.pos.x() = std::copysign(xw, r.pos.x());
+        r.vel.x() = 0;
+      }
+      if (std::abs(r.pos.y()) > yw) {
+        r.pos.y() = std::copysign(yw, r.pos.y());
+        r.vel.y() = 0;
+      }
+    }
+    if (r.vel_angular != 0) {
+      r.orientation = wrap_angle(r.orientation + r.vel_angular * dt);
+      r.cos_o = std::cos(r.orientation);
+      r.sin_o = std::sin(r.orientation);
+    }
+  }
+}
+
+void World::collide_robots() {
+  // Sweep and prune along x: the list stays nearly sorted, so insertion sort is O(n).
+  for (std::size_t i = 1; i < sorted_.size(); ++i) {
+    int v = sorted_[i];
+    double x = robots_[v].pos.x();
+    std::size_t j = i;
+    while (j > 0 && robots_[sorted_[j - 1]].pos.x() > x) {
+      sorted_[j] = sorted_[j - 1];
+      --j;
+    }
+    sorted_[j] = v;
+  }
+  const double reach = 2 * max_radius_;
+  // Two passes settle chains of three robots; each pass leaves every pair it saw touching.
+  for (int pass = 0; pass < 2; ++pass) {
+    bool any = false;
+    for (std::size_t i = 0; i < sorted_.size(); ++i) {
+      SimRobot& a = robots_[sorted_[i]];
+      for (std::size_t j = i + 1; j < sorted_.size(); ++j) {
+        SimRobot& b = robots_[sorted_[j]];
+        double dx = b.pos.x() - a.pos.x();
+        if (dx >= reach) break;
+        double dy = b.pos.y() - a.pos.y();
+        double rr = a.spec->radius + b.spec->radius;
+        double d2 = dx * dx + dy * dy;
+        if (d2 >= rr * rr) continue;
+        any = true;
+        double d = std::sqrt(d2);
+        Vec2 n = d > 1e-9 ? Vec2(dx / d, dy / d) : Vec2(1, 0);
+        double push = 0.5 * (rr - d);
+        a.pos -= n * push;
+        b.pos += n * push;
+        // Perfectly inelastic along the normal: equal masses share the approach speed.
+        double vn = (b.vel - a.vel).dot(n);
+        if (vn < 0) {
+          a.vel += n * (0.5 * vn);
+          b.vel -= n * (0.5 * vn);
+        }
+        if (pass == 0) {
+          WorldEvent e;
+          e.type = EventType::kRobotCollision;
+          e.t = t_;
+          e.robot = sorted_[i];
+          e.other = sorted_[j];
+          e.team = a.team;
+          e.robot_id = a.id;
+          e.pos = Vec3(a.pos.x() + n.x() * a.spec->radius, a.pos.y() + n.y() * a.spec->radius, 0);
+          if (events_.size() < events_.capacity()) events_.push_back(e);
+        }
+      }
+    }
+    if (!any) break;
+  }
+}
+
+// ---------------------------------------------------------------- ball
+
+void World::step_ball(double /*dt*/) {
+  if (ball_.held_by >= 0) {
+    SimRobot& r = robots_[ball_.held_by];
+    if (r.cmd.dribbler <= 0 || !r.present) {
+      int who = ball_.held_by;
+      ball_.held_by = -1;
+      r.dribbling = false;
+      ball_.vel = Vec3(r.vel.x(), r.vel.y(), 0);
+      restart_trajectory(false);
+      emit(EventType::kRelease, who);
+      return;
+    }
+    Vec2 p = r.ball_hold_point(field().ball_radius);
+    ball_.pos = Vec3(p.x(), p.y(), 0);
+    // The held ball moves with the front point (translation plus rotation).
+    Vec2 off = p - r.pos;
+    ball_.vel = Vec3(r.vel.x() - r.vel_angular * off.y(), r.vel.y() + r.vel_angular * off.x(), 0);
+    ball_.at_rest = false;
+    return;
+  }
+  if (ball_.at_rest) return;
+  double tau = t_ - traj_t0_;
+  BallKinematics k = traj_.state_at(tau);
+  ball_.pos = k.pos;
+  ball_.vel = k.vel;
+  max_z_since_touch_ = std::max(max_z_since_touch_, ball_.pos.z());
+  if (tau >= traj_.stop_time()) {
+    ball_.at_rest = true;
+    ball_.vel.setZero();
+  }
+}
+
+void World::try_kicks() {
+  const double br = field().ball_radius;
+  for (int i : sorted_) {
+    SimRobot& r = robots_[i];
+    if (r.cmd.kick_speed <= 0 || t_ < r.kick_ready_at) continue;
+    const RobotSpec& s = *r.spec;
+    bool at_kicker = ball_.held_by == i;
+    if (!at_kicker && ball_.held_by < 0 && ball_.pos.z() < 0.05) {
+      Vec2 l = to_local(r, ball_.pos.head<2>() - r.pos);
+      at_kicker = l.x() >= s.center_to_dribbler - 0.01 && l.x() <= s.center_to_dribbler + br + 0.015 &&
+                  std::abs(l.y()) <= s.front_half_width();
+    }
+    if (!at_kicker) continue;
+    double speed = std::min(r.cmd.kick_speed, s.max_kick_speed);
+    double angle = std::clamp(r.cmd.kick_angle, 0.0, 1.4);  // 80 deg: no kicker chips steeper
+    Vec2 vxy = r.vel + r.heading() * (speed * std::cos(angle));
+    Vec3 v(vxy.x(), vxy.y(), speed * std::sin(angle));
+    double cap = cfg_.cap_kick_to_rules ? std::min(s.max_kick_speed, cfg_.rules.max_ball_speed) : s.max_kick_speed;
+    double vn = v.norm();
+    if (vn > cap) v *= cap / vn;
+    if (ball_.held_by == i) r.dribbling = false;
+    ball_.held_by = -1;
+    Vec2 p = r.ball_hold_point(br);
+    ball_.pos = Vec3(p.x(), p.y(), 0);
+    ball_.vel = v;
+    restart_trajectory(true);
+    r.kick_ready_at = t_ + s.kick_recharge;
+    last_touch_ = i;
+    last_touch_t_ = t_;
+    max_z_since_touch_ = 0;
+    emit(EventType::kKick, i);
+    events_.back().chip = v.z() > 1e-3;
+    return;  // one kick per step
+  }
+}
+
+void World::ball_robot_contacts() {
+  if (ball_.held_by >= 0) return;
+  const double br = field().ball_radius;
+  const Vec2 b = ball_.pos.head<2>();
+  bool touched = false;
+  for (int i : sorted_) {
+    SimRobot& r = robots_[i];
+    const RobotSpec& s = *r.spec;
+    Vec2 d = b - r.pos;
+    double reach = s.radius + br;
+    if (d.squaredNorm() >= reach * reach || ball_.pos.z() >= s.height || touched) {
+      r.ball_contact = false;
+      continue;
+    }
+    // Robot shape: the disk cut by the flat front at x = c (local frame).
+    Vec2 l = to_local(r, d);
+    const double c = s.center_to_dribbler, hw = s.front_half_width();
+    Vec2 front_q(c, std::clamp(l.y(), -hw, hw));
+    double ln = l.norm();
+    Vec2 arc_q = ln > 1e-9 ? Vec2(l * (s.radius / ln)) : Vec2(-s.radius, 0);
+    if (arc_q.x() > c) arc_q = Vec2(c, std::copysign(hw, l.y()));  // the cut-away part: corner
+    bool inside = ln < s.radius && l.x() < c;
+    bool front;
+    Vec2 n_local;
+    double depth;
+    if (inside) {
+      // Centre inside the body (fast push): leave through the nearer face.
+      double to_front = c - l.x(), to_arc = s.radius - ln;
+      front = to_front < to_arc && std::abs(l.y()) <= hw;
+      n_local = front ? Vec2(1, 0) : (ln > 1e-9 ? Vec2(l / ln) : Vec2(-1, 0));
+      depth = br + (front ? to_front : to_arc);
+    } else {
+      double df = (l - front_q).norm(), da = (l - arc_q).norm();
+      front = df <= da && l.x() >= c;
+      Vec2 q = df <= da ? front_q : arc_q;
+      double dist = std::min(df, da);
+      if (dist >= br) {
+        r.ball_contact = false;
+        continue;
+      }
+      n_local = dist > 1e-9 ? Vec2((l - q) / dist) : Vec2(1, 0);
+      depth = br - dist;
+    }
+    touched = true;
+    r.ball_contact = front;
+    Vec2 n = to_global(r, n_local);
+    Vec2 off = b - r.pos;
+    Vec2 v_point(r.vel.x() - r.vel_angular * off.y(), r.vel.y() + r.vel_angular * off.x());
+    Vec2 vb = ball_.vel.head<2>();
+    Vec2 vr = vb - v_point;
+    double vn = vr.dot(n);
+    ball_.pos.head<2>() = b + n * depth;
+    if (front && r.cmd.dribbler > 0 && vr.norm() < s.capture_speed && ball_.pos.z() < 0.05) {
+      ball_.held_by = i;
+      r.dribbling = true;
+      Vec2 p = r.ball_hold_point(br);
+      ball_.pos = Vec3(p.x(), p.y(), 0);
+      ball_.vel = Vec3(r.vel.x(), r.vel.y(), 0);
+      ball_.at_rest = false;
+      last_touch_ = i;
+      last_touch_t_ = t_;
+      max_z_since_touch_ = 0;
+      emit(EventType::kCapture, i);
+      continue;
+    }
+    if (vn < 0) {
+      double e = front ? cfg_.restitution_front : cfg_.restitution_hull;
+      vr -= (1 + e) * vn * n;
+      Vec2 nv = v_point + vr;
+      ball_.vel.x() = nv.x();
+      ball_.vel.y() = nv.y();
+      restart_trajectory(true, false);
+      last_touch_ = i;
+      last_touch_t_ = t_;
+      max_z_since_touch_ = ball_.pos.z();
+      emit(EventType::kTouch, i);
+    } else {
+      restart_trajectory(false, false);  // moved out of the body; keeps its velocity
+    }
+  }
+}
+
+void World::ball_walls() {
+  if (ball_.held_by >= 0 || ball_.pos.z() >= cfg_.wall_height) return;
+  const Field& f = field();
+  const double br = f.ball_radius;
+  Vec2 p = ball_.pos.head<2>();
+  const double X = f.half_length() + f.boundary_width_goal_line, Y = f.half_width() + f.boundary_width;
+  bool hit = false;
+  Vec2 v = ball_.vel.head<2>();
+  const double e = cfg_.restitution_wall;
+  if (std::abs(p.x()) + br > X) {
+    p.x() = std::copysign(X - br, p.x());
+    if (v.x() * p.x() > 0) v.x() = -e * v.x();
+    hit = true;
+  }
+  if (std::abs(p.y()) + br > Y) {
+    p.y() = std::copysign(Y - br, p.y());
+    if (v.y() * p.y() > 0) v.y() = -e * v.y();
+    hit = true;
+  }
+  // Goal walls (posts, sides and back), only near a goal.
+  const double gl = f.half_length(), gw = f.goal_width / 2, gd = f.goal_depth;
+  if (std::abs(p.x()) > gl - br - 0.05 && std::abs(p.y()) < gw + br + 0.05 && ball_.pos.z() < f.goal_height) {
+    double s = p.x() > 0 ? 1.0 : -1.0;
+    const Segment walls[3] = {{{s * gl, gw}, {s * (gl + gd), gw}},
+                              {{s * gl, -gw}, {s * (gl + gd), -gw}},
+                              {{s * (gl + gd), -gw}, {s * (gl + gd), gw}}};
+    for (const Segment& w : walls) {
+      Vec2 q = closest_on(w, p);
+      Vec2 dq = p - q;
+      double dist = dq.norm();
+      if (dist >= br) continue;
+      Vec2 n = dist > 1e-9 ? Vec2(dq / dist) : Vec2(-s, 0);
+      p = q + n * br;
+      double vn = v.dot(n);
+      if (vn < 0) v -= (1 + e) * vn * n;
+      hit = true;
+    }
+  }
+  if (!hit) return;
+  ball_.pos.x() = p.x();
+  ball_.pos.y() = p.y();
+  ball_.vel.x() = v.x();
+  ball_.vel.y() = v.y();
+  restart_trajectory(true, false);
+  emit(EventType::kWallBounce, -1);
+}
+
+void World::check_out_of_play(const Vec3& before) {
+  if (out_reported_) return;
+  const Field& f = field();
+  const double br = f.ball_radius;
+  const Vec3& p = ball_.pos;
+  const double xl = f.half_length() + br, yl = f.half_width() + br;
+  bool over_goal_line = std::abs(p.x()) > xl;
+  bool over_touch_line = std::abs(p.y()) > yl;
+  if (!over_goal_line && !over_touch_line) return;
+  out_reported_ = true;
+  int who = last_touch_;
+  if (over_goal_line && std::abs(p.y()) < f.goal_width / 2 && p.z() < f.goal_height &&
+      std::abs(before.x()) <= xl + 0.05) {
+    emit(EventType::kGoal, who);
+    events_.back().side = p.x() > 0 ? 1 : -1;
+    return;
+  }
+  emit(EventType::kBallOut, who);
+  events_.back().touch_line = over_touch_line && std::abs(before.y()) <= yl;
+  if (!over_goal_line) events_.back().touch_line = true;
+  events_.back().side = p.x() > 0 ? 1 : -1;
+}
+
+// ---------------------------------------------------------------- truth
+
+void World::to_truth(WorldState* out, std::uint64_t frame_number) const {
+  out->Clear();
+  out->set_frame_number(frame_number);
+  out->set_t(t_);
+  out->set_t_capture_latest(t_);
+  auto* b = out->add_balls();
+  auto* bp = b->mutable_pos();
+  bp->set_x(static_cast<float>(ball_.pos.x()));
+  bp->set_y(static_cast<float>(ball_.pos.y()));
+  bp->set_z(static_cast<float>(ball_.pos.z()));
+  auto* bv = b->mutable_vel();
+  bv->set_x(static_cast<float>(ball_.vel.x()));
+  bv->set_y(static_cast<float>(ball_.vel.y()));
+  bv->set_z(static_cast<float>(ball_.vel.z()));
+  b->set_visibility(1.0f);
+  b->set_airborne(ball_.pos.z() > 1e-4);
+  if (ball_.held_by >= 0) {
+    const SimRobot& r = robots_[ball_.held_by];
+    b->mutable_controlled_by()->set_id(r.id);
+    b->mutable_controlled_by()->set_team(static_cast<Team>(proto_team(r.team)));
+  }
+  b->set_last_seen(0.0f);
+  for (const SimRobot& r : robots_) {
+    if (!r.present) continue;
+    auto* o = out->add_robots();
+    o->mutable_id()->set_id(r.id);
+    o->mutable_id()->set_team(static_cast<Team>(proto_team(r.team)));
+    o->mutable_pos()->set_x(static_cast<float>(r.pos.x()));
+    o->mutable_pos()->set_y(static_cast<float>(r.pos.y()));
+    o->set_orientation(static_cast<float>(r.orientation));
+    o->mutable_vel()->set_x(static_cast<float>(r.vel.x()));
+    o->mutable_vel()->set_y(static_cast<float>(r.vel.y()));
+    o->set_vel_angular(static_cast<float>(r.vel_angular));
+    o->set_visibility(1.0f);
+    o->set_has_ball(r.dribbling);
+  }
+  field().to_info(out->mutable_field());
+  cfg_.ball.to_proto(out->mutable_ball_model());
+}
+
+}  // namespace sslkit::sim

@@ -1,0 +1,1 @@
+sslkit_test(test_sim SOURCES world_test.cpp DEPS sslkit_sim)
