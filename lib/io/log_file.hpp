@@ -81,6 +81,9 @@ class LogReader {
   // The first damages (at most 1000 kept; damage_count() has the total).
   const std::vector<LogDamage>& damage() const { return damage_; }
   std::uint64_t records_read() const { return records_; }
+  // Bytes already read from the source but not yet handed out as records.
+  bool buffered() const { return end_ > pos_; }
+  int poll_fd() const { return src_->poll_fd(); }
   // Offset of the next unread byte in the uncompressed stream.
   std::uint64_t offset() const { return base_ + pos_; }
 

@@ -237,7 +237,9 @@ EnvelopeReader::EnvelopeReader(const std::string& path, EnvelopeReaderOptions op
 EnvelopeReader::EnvelopeReader(std::unique_ptr<ByteSource> src, EnvelopeReaderOptions opts)
     : opts_(std::move(opts)) {
   try {
-    src_ = auto_decompress(std::move(src));
+    auto peek = std::make_unique<PeekSource>(std::move(src));
+    gzipped_ = is_gzip_magic(peek->peek(2));
+    src_ = auto_decompress(std::move(peek));
     kind_ = detect_kind(src_->peek(kLogMagic.size()));
   } catch (const DataError&) {
     throw;  // a gzip stream broken in its very first bytes: nothing to deliver
@@ -261,7 +263,14 @@ EnvelopeReader::~EnvelopeReader() = default;
 
 const std::string& EnvelopeReader::name() const { return log_ ? log_->name() : src_->name(); }
 
-int EnvelopeReader::poll_fd() const { return log_ ? -1 : src_->poll_fd(); }
+int EnvelopeReader::poll_fd() const { return log_ ? log_->poll_fd() : src_->poll_fd(); }
+
+bool EnvelopeReader::buffered() const {
+  if (stopped_) return false;
+  if (gzipped_) return true;  // zlib may hold output we cannot see
+  if (log_) return log_->buffered();
+  return buf_.size() > pos_;
+}
 
 void EnvelopeReader::report(StreamDamage d) {
   ++damage_count_;

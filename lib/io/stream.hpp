@@ -123,6 +123,9 @@ class EnvelopeReader {
   std::uint64_t read_count() const { return count_; }
   // The fd to poll (stdin, a pipe), or -1.
   int poll_fd() const;
+  // True when bytes are held inside the reader (or a gzip layer may hold some), so
+  // next() can proceed without the descriptor becoming readable.
+  bool buffered() const;
 
  private:
   void report(StreamDamage d);
@@ -140,6 +143,7 @@ class EnvelopeReader {
   std::uint64_t base_ = 0;  // stream offset of buf_[0]
   std::size_t scan_ = 0;     // where the newline search resumes
   bool eof_ = false;
+  bool gzipped_ = false;
   bool stopped_ = false;     // framing lost (binary) or input ended
   bool skipping_ = false;    // inside an over-long JSON line
   std::uint64_t line_ = 0;
