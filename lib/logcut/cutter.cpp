@@ -94,8 +94,9 @@ void Cutter::push(Item& item) {
   const std::int64_t t = item.rec.t_ns;
   if (!started_) {
     started_ = true;
-    if (o_.from) from_ns_ = o_.from->resolve(t);
-    if (o_.to) to_ns_ = o_.to->resolve(t);
+    const std::int64_t start = log_start_hint_ ? std::min(*log_start_hint_, t) : t;
+    if (o_.from) from_ns_ = o_.from->resolve(start);
+    if (o_.to) to_ns_ = o_.to->resolve(start);
   }
   if (type == kRefereeType) {
     RefereeUpdate u = ref_.update(item.rec.payload);
@@ -131,6 +132,10 @@ void Cutter::push(Item& item) {
   }
   if (o_.to && t > to_ns_ && t - to_ns_ > o_.past_to_slack_ns) done_ = true;
 }
+
+void Cutter::set_log_start(std::int64_t t_ns) { log_start_hint_ = t_ns; }
+
+void Cutter::prime_referee(const std::string& payload) { ref_.update(payload); }
 
 void Cutter::finish() {
   while (!buffer_.empty()) evict_front();

@@ -81,6 +81,13 @@ class Cutter {
   std::optional<std::int64_t> seek_time(std::int64_t log_start_ns) const;
   const CutStats& stats() const { return stats_; }
 
+  // For a reader that starts in the middle of a log (seeking with an index): the
+  // log's real start (for relative times; the earliest of this and the first item
+  // wins) and the last referee message before the first item read (state only: it
+  // is not written and triggers nothing).
+  void set_log_start(std::int64_t t_ns);
+  void prime_referee(const std::string& payload);
+
   // Whether `type` is written at all (--type), for callers that skip early.
   bool kind_selected(int type) const;
 
@@ -108,6 +115,7 @@ class Cutter {
   CutStats stats_;
   RefereeState ref_;
   bool started_ = false;
+  std::optional<std::int64_t> log_start_hint_;
   std::int64_t from_ns_ = INT64_MIN, to_ns_ = INT64_MAX;
   bool done_ = false;
   bool in_segment_ = false;

@@ -33,8 +33,8 @@ bool best_ball(const SSL_DetectionFrame& f, double& x, double& y) {
   for (int i = 0; i < f.balls_size(); ++i)
     if (best < 0 || f.balls(i).confidence() > f.balls(best).confidence()) best = i;
   if (best < 0) return false;
-  x = f.balls(best).x() * 1e-3;  // vision mm -> m
-  y = f.balls(best).y() * 1e-3;
+  x = static_cast<double>(f.balls(best).x()) * 1e-3;  // vision mm -> m
+  y = static_cast<double>(f.balls(best).y()) * 1e-3;
   return true;
 }
 

@@ -18,6 +18,7 @@ struct Item {
   // offset: byte offset in its input (for messages).
   LogRecord rec;
   int input = 0;                           // index of the input it came from
+  std::uint64_t seq = 0;                   // record number within its input (from 0)
   std::shared_ptr<const Envelope> env;     // set for stream-envelope inputs
 };
 

@@ -1,1 +1,1 @@
-sslkit_tool(ssl-logcut SOURCES main.cpp DEPS sslkit_core)
+sslkit_tool(ssl-logcut SOURCES main.cpp DEPS sslkit_logcut)
