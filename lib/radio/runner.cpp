@@ -1,6 +1,7 @@
 #include "radio/runner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -34,6 +35,7 @@ struct Inbox {
   std::mutex mu;
   std::deque<std::pair<std::int64_t, sslkit::RobotCommands>> queue;  // arrival time, message
   bool eof = false;
+  std::atomic<bool> quit{false};  // set by the loop when the run ends
   std::exception_ptr error;
   int wake[2] = {-1, -1};  // self-pipe: the reader writes a byte per message
 
@@ -51,8 +53,10 @@ struct Inbox {
 void reader_main(std::shared_ptr<Inbox> inbox, EnvelopeSource source) {
   try {
     sslkit::Envelope env;
-    while (source(env)) {
-      if (!env.has_commands()) continue;
+    while (!inbox->quit) {
+      const int r = source(env, 50);
+      if (r < 0) break;
+      if (r == 0 || !env.has_commands()) continue;
       const std::int64_t t = monotonic_ns();
       {
         std::lock_guard<std::mutex> lock(inbox->mu);
@@ -177,9 +181,19 @@ RunResult run_radio(EnvelopeSource source, Transport& out, const EnvelopeSink& f
           error = inbox->error;
         }
       }
-      if (eof) break;
-      const std::int64_t now = monotonic_ns();
+      std::int64_t now = monotonic_ns();
       if (const Cycle* c = sender.poll(now)) send(*c);
+      if (eof) {
+        // The last commands go out once before the stop cycles (a dry run shows them).
+        while (sender.pending() && !stop_requested()) {
+          bool wake = false, fb_ready = false;
+          wait_until(sender.next_due_ns(), inbox->wake[0], out.poll_fd(), wake, fb_ready);
+          if (fb_ready) deliver_feedback();
+          if (const Cycle* c = sender.poll(monotonic_ns())) send(*c);
+        }
+        break;
+      }
+      now = monotonic_ns();
       if (opts.stats && now >= next_stats) {
         std::fputs(stats.report(now).c_str(), stats_out);
         std::fflush(stats_out);
@@ -195,6 +209,8 @@ RunResult run_radio(EnvelopeSource source, Transport& out, const EnvelopeSink& f
   } catch (...) {
     error = std::current_exception();
   }
+
+  inbox->quit = true;  // the reader ends at its next timeout
 
   // Stop cycles, whatever ended the run.
   try {

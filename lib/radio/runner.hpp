@@ -39,9 +39,11 @@ struct RunResult {
   bool interrupted = false;        // SIGINT/SIGTERM
 };
 
-// Returns the next envelope (blocking), false at end of input. Called on the reader thread
-// only, and may keep being called after run_radio returned: capture by value or shared_ptr.
-using EnvelopeSource = std::function<bool(sslkit::Envelope&)>;
+// Reads the next envelope, waiting at most timeout_ms: returns 1 for a message, 0 on timeout,
+// -1 at end of input. Called on the reader thread only (which rechecks between calls whether
+// the run is over); it may still be running briefly after run_radio returned, so capture by
+// value or shared_ptr.
+using EnvelopeSource = std::function<int(sslkit::Envelope&, int timeout_ms)>;
 // Receives each feedback envelope (on the calling thread).
 using EnvelopeSink = std::function<void(const sslkit::Envelope&)>;
 

@@ -104,6 +104,7 @@ class Sender {
   const Cycle& stop_cycle(std::int64_t now_ns);
 
   std::size_t robots() const;           // robots seen so far
+  bool pending() const { return fresh_; }  // commands taken that no cycle has carried yet
   std::uint64_t ignored_other_team() const { return ignored_team_; }
   std::uint64_t ignored_bad_id() const { return ignored_id_; }
   const SenderConfig& config() const { return cfg_; }

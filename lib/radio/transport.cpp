@@ -4,11 +4,11 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include "core/error.hpp"
 #include "io/bytes.hpp"
+#include "io/serial.hpp"
 #include "sslkit.pb.h"
 
 namespace sslkit::radio {
@@ -78,14 +78,13 @@ void feedback_to_proto(const Feedback& fb, sslkit::RobotFeedback& out) {
   out.set_dribbler_ball_contact(fb.ball_contact);
 }
 
-SerialTransport::SerialTransport(int fd, std::string name) : fd_(fd), name_(std::move(name)) {
-  const int fl = ::fcntl(fd_, F_GETFL);
-  if (fl >= 0) ::fcntl(fd_, F_SETFL, fl | O_NONBLOCK);
-}
+SerialTransport::SerialTransport(std::unique_ptr<sslkit::SerialPort> port)
+    : port_(std::move(port)), fd_(port_->fd()), name_(port_->name()) {}
 
-SerialTransport::~SerialTransport() {
-  if (fd_ >= 0) ::close(fd_);
-}
+SerialTransport::SerialTransport(int fd, std::string name)
+    : SerialTransport(std::make_unique<sslkit::SerialPort>(fd, name, 115200)) {}
+
+SerialTransport::~SerialTransport() = default;
 
 std::size_t SerialTransport::frame_cycle(const Cycle& c, std::uint8_t* out, std::size_t cap) {
   std::uint8_t frames[kMaxPacketsPerCycle][kCommandFrameSize];

@@ -18,6 +18,7 @@
 
 namespace sslkit {
 class ByteSink;
+class SerialPort;
 class RobotFeedback;
 }  // namespace sslkit
 class grSim_Packet;
@@ -53,6 +54,7 @@ struct TransportOptions {
   bool yellow = false;
   float chip_angle_deg = 45.0f;      // chip kicks: elevation of the ball velocity [deg]
   float dribbler_full_rpm = 1000.0f; // simctl: dribbler 1.0 = this many rpm
+  int status_port = 0;               // grsim: Robots_Status port; 0 = 30011 blue / 30012 yellow
 };
 
 // Opens the transport named by uri (see the top of this file). Throws UsageError for a
@@ -89,7 +91,9 @@ void feedback_to_proto(const Feedback& fb, sslkit::RobotFeedback& out);
 
 class SerialTransport : public Transport {
  public:
-  // Takes ownership of fd (a configured tty, pty or socket); makes it non-blocking.
+  // An open port (lib/io: raw mode, non-blocking).
+  explicit SerialTransport(std::unique_ptr<sslkit::SerialPort> port);
+  // Takes ownership of fd (a tty or pty) and configures it as a serial port.
   SerialTransport(int fd, std::string name);
   ~SerialTransport() override;
   void send(const Cycle& c) override;
@@ -101,6 +105,7 @@ class SerialTransport : public Transport {
   static std::size_t frame_cycle(const Cycle& c, std::uint8_t* out, std::size_t cap);
 
  private:
+  std::unique_ptr<sslkit::SerialPort> port_;
   int fd_;
   std::string name_;
   CobsReceiver rx_;

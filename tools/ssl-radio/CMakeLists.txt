@@ -1,1 +1,1 @@
-sslkit_tool(ssl-radio SOURCES main.cpp DEPS sslkit_core)
+sslkit_tool(ssl-radio SOURCES main.cpp DEPS sslkit_radio sslkit_io sslkit_core)
