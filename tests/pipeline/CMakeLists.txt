@@ -2,3 +2,5 @@
 # binaries are built before these tests run.
 sslkit_test(test_pipeline_cli SOURCES cli_test.cpp run_tool.cpp DEPS sslkit_core)
 add_dependencies(test_pipeline_cli ssl-vision-fuse ssl-plan-freekick ssl-radio ssl-logcut ssl-evaluate)
+sslkit_test(test_pipeline_logcut SOURCES logcut_test.cpp run_tool.cpp DEPS sslkit_logcut)
+add_dependencies(test_pipeline_logcut ssl-logcut)
