@@ -142,9 +142,11 @@ RunResult run_radio(EnvelopeSource source, Transport& out, const EnvelopeSink& f
     feedback(env);
     ++result.feedback_out;
   };
+  std::int64_t last_sent_ns = 0;
   auto send = [&](const Cycle& c) {
     if (c.count == 0) return;
     out.send(c);
+    last_sent_ns = c.t_ns;
     stats.on_cycle(c);
     ++result.cycles;
     if (out.tx_dropped() != tx_dropped_seen) {
@@ -215,8 +217,8 @@ RunResult run_radio(EnvelopeSource source, Transport& out, const EnvelopeSink& f
   // Stop cycles, whatever ended the run.
   try {
     for (int i = 0; i < opts.stop_cycles && sender.robots() > 0; ++i) {
-      if (i > 0) {
-        const std::int64_t until = monotonic_ns() + scfg.min_gap_ns;
+      if (result.cycles > 0) {  // keep the min gap to the previous cycle (air budget)
+        const std::int64_t until = last_sent_ns + scfg.min_gap_ns;
         while (monotonic_ns() < until) {
           bool wake = false, fb_ready = false;
           wait_until(until, inbox->wake[0], out.poll_fd(), wake, fb_ready);
