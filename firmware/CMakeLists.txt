@@ -21,7 +21,7 @@ set(SSLKIT_FW_BINARY_DIR ${CMAKE_BINARY_DIR}/firmware-arm CACHE INTERNAL "cross 
 find_program(SSLKIT_ARM_GXX arm-none-eabi-g++)
 find_program(SSLKIT_QEMU_ARM qemu-system-arm)
 
-if(SSLKIT_FIRMWARE AND SSLKIT_ARM_GXX AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/target/CMakeLists.txt)
+if(SSLKIT_FIRMWARE AND SSLKIT_ARM_GXX)
   include(ExternalProject)
   # BUILD_ALWAYS: the inner Ninja decides what is stale (0.1 s when nothing is),
   # and the size report is printed on every build.

@@ -69,8 +69,6 @@ endfunction()
 fw_image(sslkit-fw-emu
   SOURCES ${FW}/app/main_emu.cpp ${FW}/hal/emu/hal_emu.cpp
   DEFINES SSLKIT_FW_EMU=1)
-if(EXISTS ${FW}/app/main_stm32.cpp)
-  fw_image(sslkit-fw BARS
-    SOURCES ${FW}/app/main_stm32.cpp ${FW}/hal/stm32f407/hal_stm32.cpp ${FW}/hal/stm32f407/nrf24.cpp
-    DEFINES SSLKIT_FW_STM32=1)
-endif()
+fw_image(sslkit-fw BARS
+  SOURCES ${FW}/app/main_stm32.cpp ${FW}/hal/stm32f407/hal_stm32.cpp ${FW}/hal/stm32f407/nrf24.cpp
+  DEFINES SSLKIT_FW_STM32=1)

@@ -6,19 +6,16 @@ sslkit_test(test_firmware
   DEPS sslkit_fwcore)
 target_compile_options(test_firmware PRIVATE -Wno-double-promotion)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/emu_harness.cpp)
 # Emulation test: the emulation image on QEMU netduinoplus2, radio over USART2.
 add_executable(fw_emu_harness emu_harness.cpp)
 target_link_libraries(fw_emu_harness PRIVATE sslkit_fwcore sslkit_warnings)
 target_include_directories(fw_emu_harness PRIVATE ${PROJECT_SOURCE_DIR}/lib)
 set(_emu_elf ${SSLKIT_FW_BINARY_DIR}/sslkit-fw-emu.elf)
-if(NOT SSLKIT_QEMU_ARM)
-  set(_qemu "")
-else()
+set(_qemu "")
+if(SSLKIT_QEMU_ARM)
   set(_qemu ${SSLKIT_QEMU_ARM})
 endif()
 # The harness skips (exit 77, with the reason) when QEMU or the image is missing.
 add_test(NAME firmware_emu_harness
   COMMAND fw_emu_harness --qemu "${_qemu}" --elf ${_emu_elf} --workdir ${CMAKE_CURRENT_BINARY_DIR}/emu)
 set_tests_properties(firmware_emu_harness PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS firmware)
-endif()

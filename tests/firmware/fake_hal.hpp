@@ -12,7 +12,7 @@
 
 namespace fwtest {
 
-class FakeHal : public fw::Hal {
+class FakeHal final : public fw::Hal {
  public:
   std::uint32_t now = 0;
   std::uint32_t cycle_count = 0;

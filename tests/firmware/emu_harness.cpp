@@ -1,0 +1,318 @@
+// Emulation test: runs the firmware's emulation image on QEMU netduinoplus2 and
+// talks to it like a base station. USART1 (console) and USART2 (radio, COBS
+// frames as ssl-radio's serial transport writes them) are unix sockets; the
+// console bytes are also written to WORKDIR/uart1.log. Time is emulated with
+// -icount shift=0,sleep=off, so every timing check is in emulated time.
+//
+// Checks: ready line; one feedback frame per command (id, last seq, rx count,
+// wheel speeds near the kinematic set-points); corrupt frames, garbage and
+// other robots' frames get no reply; decoded commands on the console; the
+// timing bench of one 1 kHz control step; the 100 ms watchdog stop; exit code.
+//
+// Exit 0 = pass, 1 = fail, 77 = skipped (reason printed).
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/kinematics.hpp"
+#include "radio/codec.hpp"
+
+namespace {
+
+namespace radio = sslkit::radio;
+using Clock = std::chrono::steady_clock;
+
+int g_pass = 0, g_fail = 0;
+void check(bool ok, const std::string& what) {
+  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  (ok ? g_pass : g_fail)++;
+}
+
+struct Qemu {
+  pid_t pid = -1;
+  ~Qemu() { kill_now(); }
+  void kill_now() {
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+      pid = -1;
+    }
+  }
+  // Waits up to ms for the exit; returns the exit code or -1.
+  int wait_exit(int ms) {
+    for (auto end = Clock::now() + std::chrono::milliseconds(ms); Clock::now() < end;) {
+      int st = 0;
+      if (::waitpid(pid, &st, WNOHANG) == pid) {
+        pid = -1;
+        return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return -1;
+  }
+};
+
+int connect_unix(const std::string& path, int timeout_ms) {
+  for (auto end = Clock::now() + std::chrono::milliseconds(timeout_ms); Clock::now() < end;) {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
+    if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+      ::fcntl(fd, F_SETFL, O_NONBLOCK);
+      return fd;
+    }
+    ::close(fd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return -1;
+}
+
+struct Link {
+  int con = -1, radio_fd = -1;
+  std::string console;  // everything USART1 sent
+  std::ofstream log;
+  radio::CobsReceiver rx;
+  std::vector<std::vector<std::uint8_t>> frames;  // decoded USART2 frames
+
+  void pump(int ms) {
+    pollfd p[2] = {{con, POLLIN, 0}, {radio_fd, POLLIN, 0}};
+    if (::poll(p, 2, ms) <= 0) return;
+    char buf[4096];
+    ssize_t n;
+    while ((n = ::read(con, buf, sizeof buf)) > 0) {
+      console.append(buf, static_cast<std::size_t>(n));
+      log.write(buf, n);
+      log.flush();
+    }
+    while ((n = ::read(radio_fd, buf, sizeof buf)) > 0)
+      for (ssize_t i = 0; i < n; ++i)
+        if (rx.push(static_cast<std::uint8_t>(buf[i])) == radio::CobsReceiver::Event::Frame)
+          frames.emplace_back(rx.data(), rx.data() + rx.size());
+  }
+  bool wait_console(const std::string& needle, std::size_t from, int ms) {
+    for (auto end = Clock::now() + std::chrono::milliseconds(ms); Clock::now() < end;) {
+      if (console.find(needle, from) != std::string::npos) return true;
+      pump(10);
+    }
+    return console.find(needle, from) != std::string::npos;
+  }
+  // Waits for a whole console line starting with `needle`; returns it ("" on timeout).
+  std::string wait_line(const std::string& needle, std::size_t from, int ms) {
+    for (auto end = Clock::now() + std::chrono::milliseconds(ms);; pump(10)) {
+      const std::size_t p = console.find(needle, from);
+      const std::size_t e = p == std::string::npos ? p : console.find('\n', p);
+      if (e != std::string::npos) return console.substr(p, e - p);
+      if (Clock::now() >= end) return "";
+    }
+  }
+  bool wait_frames(std::size_t count, int ms) {
+    for (auto end = Clock::now() + std::chrono::milliseconds(ms); Clock::now() < end && frames.size() < count;)
+      pump(5);
+    return frames.size() >= count;
+  }
+  void send_radio(const std::vector<std::uint8_t>& bytes) {
+    std::size_t off = 0;
+    while (off < bytes.size()) {
+      const ssize_t n = ::write(radio_fd, bytes.data() + off, bytes.size() - off);
+      if (n > 0) off += static_cast<std::size_t>(n);
+      else pump(1);
+    }
+  }
+  void send_console(const std::string& s) {
+    const std::string line = s + "\n";
+    std::size_t off = 0;
+    while (off < line.size()) {
+      const ssize_t n = ::write(con, line.data() + off, line.size() - off);
+      if (n > 0) off += static_cast<std::size_t>(n);
+      else pump(1);
+    }
+  }
+};
+
+std::vector<std::uint8_t> framed_command(std::uint8_t id, std::uint8_t seq, float vx, float vy, float w,
+                                         std::uint8_t flags = radio::kFlagFeedback) {
+  radio::CommandFrame f;
+  f.seq = seq;
+  f.count = 1;
+  f.robots[0].id = id;
+  f.robots[0].vx = radio::velocity_to_air(vx);
+  f.robots[0].vy = radio::velocity_to_air(vy);
+  f.robots[0].omega = radio::angular_to_air(w);
+  f.robots[0].flags = flags;
+  std::uint8_t raw[radio::kCommandFrameSize];
+  radio::encode_command(f, raw);
+  std::uint8_t out[radio::kSerialFrameMax];
+  const std::size_t n = radio::serial_frame(raw, sizeof raw, out, sizeof out);
+  return {out, out + n};
+}
+
+long last_number_after(const std::string& text, const std::string& key) {
+  const std::size_t p = text.rfind(key);
+  return p == std::string::npos ? -1 : std::strtol(text.c_str() + p + key.size(), nullptr, 10);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string qemu, elf, workdir = "fw-emu";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    if (k == "--qemu") qemu = argv[i + 1];
+    else if (k == "--elf") elf = argv[i + 1];
+    else if (k == "--workdir") workdir = argv[i + 1];
+  }
+  if (qemu.empty() || ::access(qemu.c_str(), X_OK) != 0) {
+    std::printf("SKIP: qemu-system-arm not found (scripts/setup.sh installs qemu-system-arm)\n");
+    return 77;
+  }
+  if (::access(elf.c_str(), R_OK) != 0) {
+    std::printf("SKIP: emulation image %s not built (arm-none-eabi toolchain missing or SSLKIT_FIRMWARE=OFF)\n",
+                elf.c_str());
+    return 77;
+  }
+  ::mkdir(workdir.c_str(), 0755);
+  const std::string con_sock = workdir + "/con.sock", radio_sock = workdir + "/radio.sock";
+  ::unlink(con_sock.c_str());
+  ::unlink(radio_sock.c_str());
+
+  Qemu q;
+  q.pid = ::fork();
+  if (q.pid == 0) {
+    const std::string c1 = "socket,id=con,path=" + con_sock + ",server=on,wait=on";
+    const std::string c2 = "socket,id=radio,path=" + radio_sock + ",server=on,wait=on";
+    std::vector<std::string> args = {"timeout", "-s", "KILL", "50", qemu, "-M", "netduinoplus2",
+        "-display", "none", "-monitor", "none", "-chardev", c1, "-serial", "chardev:con",
+        "-chardev", c2, "-serial", "chardev:radio", "-semihosting-config", "enable=on,target=native",
+        "-icount", "shift=0,sleep=off", "-kernel", elf};
+    std::vector<char*> av;
+    for (auto& a : args) av.push_back(a.data());
+    av.push_back(nullptr);
+    ::execvp("timeout", av.data());
+    std::perror("exec timeout");
+    ::_exit(127);
+  }
+
+  Link L;
+  L.log.open(workdir + "/uart1.log", std::ios::binary | std::ios::trunc);
+  L.con = connect_unix(con_sock, 10000);
+  L.radio_fd = L.con >= 0 ? connect_unix(radio_sock, 10000) : -1;
+  if (L.con < 0 || L.radio_fd < 0) {
+    std::printf("FAIL: could not connect to QEMU's sockets in %s\n", workdir.c_str());
+    return 1;
+  }
+  // QEMU drops bytes sent before the USARTs are enabled: wait for the banner.
+  check(L.wait_console("fw ready id=3", 0, 15000), "firmware printed its ready line");
+
+  // 1. Commands at a steady pace until 300 ms of emulated time have passed.
+  const float vx = 0.5f, vy = 0.2f, w = 1.0f;
+  int sent = 0, replies_ok = 0;
+  long t_first = -1, t_last = -1;
+  radio::Feedback fb{};
+  for (int k = 0; k < 400; ++k) {
+    const auto seq = static_cast<std::uint8_t>(k);
+    const std::size_t before = L.frames.size();
+    L.send_radio(framed_command(3, seq, vx, vy, w));
+    ++sent;
+    if (!L.wait_frames(before + 1, 3000)) break;
+    const auto& f = L.frames.back();
+    if (radio::decode_feedback(f.data(), f.size(), fb) == radio::Status::Ok && fb.id == 3 &&
+        fb.last_seq == seq && fb.rx_count == static_cast<std::uint8_t>(k + 1))
+      ++replies_ok;
+    L.pump(0);
+    const long t = last_number_after(L.console, "cmd t=");
+    if (t_first < 0) t_first = t;
+    t_last = t;
+    if (t_last - t_first >= 300) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(8));
+  }
+  check(replies_ok == sent && sent > 5,
+        "one valid feedback frame per command (" + std::to_string(replies_ok) + "/" + std::to_string(sent) +
+            ", emulated " + std::to_string(t_last - t_first) + " ms)");
+  const fw::WheelArray sp = fw::Kinematics().to_wheels({vx, vy, w});
+  bool wheels_ok = true;
+  std::string wheels;
+  for (int i = 0; i < 4; ++i) {
+    const float got = radio::wheel_speed_from_air(fb.wheel[i]);
+    wheels += std::to_string(got) + "/" + std::to_string(sp[i]) + " ";
+    wheels_ok = wheels_ok && std::fabs(got - sp[i]) <= 0.1f * std::fabs(sp[i]) + 0.3f;
+  }
+  check(wheels_ok, "feedback wheel speeds reach the kinematic set-points (got/want rad/s: " + wheels + ")");
+  check(std::regex_search(L.console, std::regex("cmd t=[0-9]+ seq=0 vx=0\\.500 vy=0\\.200 w=1\\.000")),
+        "console reports the decoded command");
+
+  // 2. Timing of one control step with the motors running (commands fresh).
+  std::size_t mark = L.console.size();
+  L.send_radio(framed_command(3, 200, vx, vy, w));
+  L.send_console("bench 2000");
+  const std::string bench_line = L.wait_line("bench n=2000", mark, 20000);
+  check(!bench_line.empty(), "bench ran");
+  std::printf("     %s\n", bench_line.c_str());
+  check(bench_line.find("motors=on") != std::string::npos, "bench measured the motors-on path");
+  const long mean_ns = last_number_after(bench_line, "mean=");
+  const long worst_ns = last_number_after(bench_line, "worst=");
+  // Emulated ns = executed instructions (icount shift=0). Budget: 10 % of
+  // 168000 cycles; bounding every instruction at <= 4 cycles still fits.
+  check(worst_ns > 0 && worst_ns * 4 <= 16800,
+        "one control step: mean " + std::to_string(mean_ns) + ", worst " + std::to_string(worst_ns) +
+            " instructions; x4 cycles/instruction <= 16800 cycles (10 % of 1 ms at 168 MHz)");
+
+  // 3. Corrupt, garbage, other robot: no reply, counted, and the link resyncs.
+  L.wait_frames(L.frames.size() + 1, 3000);  // the reply to seq 200
+  L.pump(50);
+  const std::size_t nf = L.frames.size();
+  mark = L.console.size();
+  auto bad = framed_command(3, 201, vx, vy, w);
+  bad[10] ^= 0x04;
+  L.send_radio(bad);
+  L.send_radio({0x13, 0x37, 0xFF, 0x42});  // line noise without a delimiter
+  L.send_radio(framed_command(4, 202, vx, vy, w));
+  L.send_radio(framed_command(3, 203, vx, vy, w));
+  L.wait_frames(nf + 1, 3000);
+  L.pump(200);
+  check(L.frames.size() == nf + 1, "exactly one reply (to the good frame after noise), got " +
+                                       std::to_string(L.frames.size() - nf));
+  if (L.frames.size() > nf)
+    check(radio::decode_feedback(L.frames[nf].data(), L.frames[nf].size(), fb) == radio::Status::Ok &&
+              fb.last_seq == 203, "that reply answers seq 203");
+  check(L.wait_console("rx bad", mark, 3000), "corrupt frame reported on the console");
+
+  // 4. Watchdog: stop sending; motors must stop <= 100 ms (emulated) after the last frame.
+  mark = L.console.find("seq=203");  // search from the last valid frame on
+  if (mark == std::string::npos) mark = L.console.size();
+  const std::string wd_line = L.wait_line("watchdog: stop", mark, 20000);
+  check(!wd_line.empty(), "watchdog fired: " + wd_line);
+  const std::size_t wp = L.console.find("watchdog: stop", mark);
+  const long t_stop = last_number_after(wd_line, "stop t=");
+  const long last_ms = last_number_after(wd_line, "last=");
+  const long t_cmd = last_number_after(L.console.substr(0, wp), "cmd t=");
+  check(last_ms == t_cmd, "watchdog counts from the last valid frame (t=" + std::to_string(t_cmd) + ")");
+  check(t_stop - t_cmd <= 100 && t_stop - t_cmd >= 99,
+        "motors stopped " + std::to_string(t_stop - t_cmd) + " ms after the last frame (bar 100 ms)");
+  mark = L.console.size();
+  L.send_console("status");
+  check(L.wait_console("motors=off", mark, 5000), "status reports motors off");
+
+  // 5. Clean end through semihosting.
+  L.send_console("quit 0");
+  const int code = q.wait_exit(10000);
+  check(code == 0, "QEMU exited with the firmware's code 0 (got " + std::to_string(code) + ")");
+  std::printf("%d passed, %d failed (console log: %s/uart1.log)\n", g_pass, g_fail, workdir.c_str());
+  return g_fail == 0 ? 0 : 1;
+}
