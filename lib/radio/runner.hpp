@@ -4,9 +4,9 @@
 //
 //   sslkit::radio::run_radio(source, *transport, sink, opts, stderr);
 //
-// The input is read on its own thread, because stream readers block and the send cycle must
-// not wait for them; each message is time-stamped on arrival (monotonic clock) and handed to
-// the loop through a self-pipe, so a fresh command is sent within microseconds.
+// One thread: the loop waits (ppoll, ns resolution) for the input, the transport's feedback or
+// the next cycle, whichever comes first; a message is time-stamped on arrival (monotonic clock)
+// and a fresh command is sent right away, with no thread hand-off on the way.
 // The run ends at end of input, on SIGINT/SIGTERM (sslkit::stop_requested()) or on an input
 // error; in every case stop cycles are sent first (opts.stop_cycles of them, min_gap apart).
 #include <cstdint>
@@ -39,16 +39,22 @@ struct RunResult {
   bool interrupted = false;        // SIGINT/SIGTERM
 };
 
-// Reads the next envelope, waiting at most timeout_ms: returns 1 for a message, 0 on timeout,
-// -1 at end of input. Called on the reader thread only (which rechecks between calls whether
-// the run is over); it may still be running briefly after run_radio returned, so capture by
-// value or shared_ptr.
-using EnvelopeSource = std::function<int(sslkit::Envelope&, int timeout_ms)>;
+// The command stream (lib/io's MessageSource in the tool, fakes in tests).
+class CommandInput {
+ public:
+  virtual ~CommandInput() = default;
+  // The next envelope, waiting at most timeout_ms: 1 message, 0 nothing yet, -1 end of input.
+  virtual int next(sslkit::Envelope& env, int timeout_ms) = 0;
+  // A descriptor that becomes readable when input arrives; -1 when there is none.
+  virtual int poll_fd() const = 0;
+  // next() would return without waiting (buffered data, a regular file).
+  virtual bool ready() const = 0;
+};
 // Receives each feedback envelope (on the calling thread).
 using EnvelopeSink = std::function<void(const sslkit::Envelope&)>;
 
-// Throws what the source or the transport throws, after the stop cycles went out.
-RunResult run_radio(EnvelopeSource source, Transport& out, const EnvelopeSink& feedback,
+// Throws what the input or the transport throws, after the stop cycles went out.
+RunResult run_radio(CommandInput& in, Transport& out, const EnvelopeSink& feedback,
                     const RunOptions& opts, std::FILE* stats_out);
 
 }  // namespace sslkit::radio

@@ -473,16 +473,20 @@ class FakeTransport : public Transport {
 };
 
 TEST(RadioRunner, FakeTransportGetsCommandThenStopCycles) {
-  auto left = std::make_shared<int>(1);
-  EnvelopeSource src = [left](sslkit::Envelope& env, int) {
-    if (*left == 0) return -1;
-    --*left;
-    env.Clear();
-    auto* c = env.mutable_commands()->add_commands();
-    c->set_id(9);
-    c->set_vel_forward(0.5f);
-    return 1;
-  };
+  struct OneCommand : CommandInput {
+    int left = 1;
+    int next(sslkit::Envelope& env, int) override {
+      if (left == 0) return -1;
+      --left;
+      env.Clear();
+      auto* c = env.mutable_commands()->add_commands();
+      c->set_id(9);
+      c->set_vel_forward(0.5f);
+      return 1;
+    }
+    int poll_fd() const override { return -1; }
+    bool ready() const override { return true; }
+  } src;
   FakeTransport t;
   RunOptions ro;
   ro.stop_cycles = 4;

@@ -67,16 +67,23 @@ int main(int argc, char** argv) {
     to.dribbler_full_rpm = static_cast<float>(dribbler_rpm);
     to.status_port = status_port;
 
-    std::shared_ptr<sslkit::MessageSource> src = sslkit::MessageSource::open(in, {}, "--in");
+    auto src = sslkit::MessageSource::open(in, {}, "--in");
     auto transport = sslkit::radio::open_transport(out, to);
     std::unique_ptr<sslkit::MessageSink> sink;  // opened at the first feedback
-    auto source = [src](sslkit::Envelope& env, int wait_ms) {
-      switch (src->next(env, wait_ms)) {
-        case sslkit::MessageSource::Status::kMessage: return 1;
-        case sslkit::MessageSource::Status::kTimeout: return 0;
-        default: return -1;
+    // lib/io's message source as the runner's command input.
+    struct Input : sslkit::radio::CommandInput {
+      sslkit::MessageSource& src;
+      explicit Input(sslkit::MessageSource& s) : src(s) {}
+      int next(sslkit::Envelope& env, int wait_ms) override {
+        switch (src.next(env, wait_ms)) {
+          case sslkit::MessageSource::Status::kMessage: return 1;
+          case sslkit::MessageSource::Status::kTimeout: return 0;
+          default: return -1;
+        }
       }
-    };
+      int poll_fd() const override { return src.poll_fd(); }
+      bool ready() const override { return src.ready(); }
+    } input(*src);
     auto feedback = [&](const sslkit::Envelope& env) {
       if (!sink) {
         sslkit::SinkOptions so;
@@ -85,7 +92,7 @@ int main(int argc, char** argv) {
       }
       sink->write(env);
     };
-    sslkit::radio::run_radio(source, *transport, feedback, ro, stderr);
+    sslkit::radio::run_radio(input, *transport, feedback, ro, stderr);
     if (sink) sink->commit();
     return src->damaged() ? 1 : 0;
   });

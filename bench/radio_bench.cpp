@@ -1,0 +1,177 @@
+// ssl-radio: cost of one send cycle for 11 robots (bar: <= 20 us encode + send), per transport,
+// and of the decoders the firmware runs.
+//
+//   build/bench/bench_radio --benchmark_min_time=0.5s
+#include <benchmark/benchmark.h>
+
+#include <arpa/inet.h>
+#include <atomic>
+#include <cstdint>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <pty.h>
+#include <sys/socket.h>
+#include <termios.h>
+#include <thread>
+#include <unistd.h>
+
+#include "grSim_Packet.pb.h"
+#include "io/endpoint.hpp"
+#include "io/udp.hpp"
+#include "radio/codec.hpp"
+#include "radio/sender.hpp"
+#include "radio/transport.hpp"
+#include "ssl_simulation_robot_control.pb.h"
+#include "sslkit.pb.h"
+
+namespace {
+
+using namespace sslkit::radio;
+
+constexpr std::int64_t kPeriod = 16'666'667;  // 60 Hz [ns]
+
+// A sender with 11 robots, fed a fresh command for every robot before every cycle (the worst
+// case: the planner updates everything each frame).
+struct Feed {
+  Sender sender{SenderConfig{}};
+  sslkit::RobotCommands msg;
+  std::int64_t t = 0;
+  Feed() {
+    for (unsigned id = 0; id < 11; ++id) {
+      auto* c = msg.add_commands();
+      c->set_id(id);
+      c->set_vel_forward(0.1f * static_cast<float>(id));
+      c->set_vel_left(-0.2f);
+      c->set_vel_angular(1.0f);
+      c->set_kick(sslkit::KICK_CHIP);
+      c->set_kick_speed(3.0f);
+      c->set_dribbler(0.5f);
+    }
+  }
+  const Cycle& next() {
+    t += kPeriod;
+    msg.mutable_commands(static_cast<int>(t / kPeriod % 11))->set_vel_forward(static_cast<float>(t % 1000) * 1e-3f);
+    sender.update(msg, t);
+    return *sender.poll(t);
+  }
+};
+
+// Update + cycle + 4 radio packets + COBS serial framing, no I/O.
+void BM_Radio_EncodeCycle11(benchmark::State& state) {
+  Feed feed;
+  std::uint8_t buf[kMaxPacketsPerCycle * kSerialFrameMax];
+  for (auto _ : state) {
+    const Cycle& c = feed.next();
+    benchmark::DoNotOptimize(SerialTransport::frame_cycle(c, buf, sizeof buf));
+  }
+  state.SetItemsProcessed(state.iterations() * 11);
+}
+BENCHMARK(BM_Radio_EncodeCycle11);
+
+// The same plus the write() to a pty (the base station link). The master is drained outside
+// the timed region after every cycle, as a base station keeps up with 60-200 Hz.
+void BM_Radio_EncodeSendSerialPty11(benchmark::State& state) {
+  int master = -1, slave = -1;
+  termios tio{};
+  cfmakeraw(&tio);
+  if (openpty(&master, &slave, nullptr, &tio, nullptr) != 0) {
+    state.SkipWithError("openpty failed");
+    return;
+  }
+  {
+    SerialTransport t(slave, "pty");
+    Feed feed;
+    std::uint8_t expect[kMaxPacketsPerCycle * kSerialFrameMax];
+    const std::size_t per_cycle = SerialTransport::frame_cycle(feed.next(), expect, sizeof expect);
+    char b[4096];
+    for (auto _ : state) {
+      t.send(feed.next());
+      state.PauseTiming();
+      std::size_t got = 0;
+      while (got < per_cycle) {
+        pollfd p{master, POLLIN, 0};
+        if (::poll(&p, 1, 100) <= 0) break;
+        const ssize_t r = ::read(master, b, sizeof b);
+        if (r <= 0) break;
+        got += static_cast<std::size_t>(r);
+      }
+      state.ResumeTiming();
+    }
+    state.counters["dropped"] = static_cast<double>(t.tx_dropped());
+  }
+  ::close(master);
+  state.SetItemsProcessed(state.iterations() * 11);
+}
+BENCHMARK(BM_Radio_EncodeSendSerialPty11);
+
+// UDP sink on loopback, drained by a thread.
+struct UdpSink {
+  int fd = -1;
+  std::uint16_t port = 0;
+  std::atomic<bool> done{false};
+  std::thread drain;
+  UdpSink() {
+    fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    port = ntohs(a.sin_port);
+    drain = std::thread([this] {
+      char b[65536];
+      while (!done) {
+        pollfd p{fd, POLLIN, 0};
+        if (::poll(&p, 1, 10) > 0) (void)!::recv(fd, b, sizeof b, 0);
+      }
+    });
+  }
+  ~UdpSink() {
+    done = true;
+    drain.join();
+    ::close(fd);
+  }
+};
+
+void BM_Radio_EncodeSendGrsim11(benchmark::State& state) {
+  UdpSink sink;
+  TransportOptions opts;
+  opts.status_port = 0;
+  auto t = open_transport("grsim://127.0.0.1:" + std::to_string(sink.port), opts);
+  Feed feed;
+  for (auto _ : state) t->send(feed.next());
+  state.counters["dropped"] = static_cast<double>(t->tx_dropped());
+  state.SetItemsProcessed(state.iterations() * 11);
+}
+BENCHMARK(BM_Radio_EncodeSendGrsim11);
+
+void BM_Radio_EncodeSendSimctl11(benchmark::State& state) {
+  UdpSink sink;
+  auto t = open_transport("simctl://127.0.0.1:" + std::to_string(sink.port), {});
+  Feed feed;
+  for (auto _ : state) t->send(feed.next());
+  state.counters["dropped"] = static_cast<double>(t->tx_dropped());
+  state.SetItemsProcessed(state.iterations() * 11);
+}
+BENCHMARK(BM_Radio_EncodeSendSimctl11);
+
+// Firmware side: feed a cycle's serial bytes through the COBS receiver and decode the packets.
+void BM_Radio_ReceiveDecodeCycle11(benchmark::State& state) {
+  Feed feed;
+  std::uint8_t buf[kMaxPacketsPerCycle * kSerialFrameMax];
+  const std::size_t n = SerialTransport::frame_cycle(feed.next(), buf, sizeof buf);
+  CobsReceiver rx;
+  CommandFrame f;
+  for (auto _ : state) {
+    int ok = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (rx.push(buf[i]) == CobsReceiver::Event::Frame) ok += decode_command(rx.data(), rx.size(), f) == Status::Ok;
+    benchmark::DoNotOptimize(ok);
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_Radio_ReceiveDecodeCycle11);
+
+}  // namespace

@@ -1,0 +1,115 @@
+// ssl-radio command in -> frame out latency over a pty (bar: p99 <= 1 ms).
+//
+// Starts the real ssl-radio with --out serial:<pty slave>, writes N RobotCommands envelopes
+// (11 robots, JSON Lines) to its stdin at a fixed rate and measures, for each one, the time from
+// just before the write() to the moment the pty master has read the radio packet carrying the
+// new value (robot 0's vx is unique per command).
+//
+//   build/bench/radio_latency [N=1000] [input rate Hz=100] [path to ssl-radio]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <string>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+#include <vector>
+
+#include "core/time.hpp"
+#include "radio/codec.hpp"
+
+using namespace sslkit::radio;
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const double rate = argc > 2 ? std::atof(argv[2]) : 100.0;
+  const std::string tool = argc > 3 ? argv[3] : std::string(SSLKIT_TOOLS_DIR) + "/ssl-radio";
+  int master = -1, slave = -1;
+  char name[128];
+  termios tio{};
+  cfmakeraw(&tio);
+  if (openpty(&master, &slave, name, &tio, nullptr) != 0) {
+    std::perror("openpty");
+    return 1;
+  }
+  int in[2];
+  if (pipe(in) != 0) return 1;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(in[0], 0);
+    close(in[0]);
+    close(in[1]);
+    const std::string out = std::string("serial:") + name;
+    execl(tool.c_str(), tool.c_str(), "--out", out.c_str(), "--rate", "60", "--timeout", "1000",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(in[0]);
+  close(slave);
+
+  CobsReceiver rx;
+  std::vector<double> lat;
+  int missed = 0;
+  const std::int64_t step = static_cast<std::int64_t>(1e9 / rate);
+  std::int64_t next = sslkit::monotonic_ns() + 200'000'000;  // let the tool start
+  for (int i = 0; i < n; ++i) {
+    const std::int16_t vx = static_cast<std::int16_t>(1 + i % 30000);
+    std::string line = "{\"commands\":{\"team\":\"BLUE\",\"commands\":[";
+    for (int id = 0; id < 11; ++id) {
+      char c[160];
+      std::snprintf(c, sizeof c, "%s{\"id\":%d,\"vel_forward\":%.3f,\"vel_left\":0.1,\"vel_angular\":0.2}",
+                    id ? "," : "", id, id == 0 ? vx / 1000.0 : 0.5);
+      line += c;
+    }
+    line += "]}}\n";
+    // Drain repeats until the next send time.
+    while (sslkit::monotonic_ns() < next) {
+      pollfd p{master, POLLIN, 0};
+      if (poll(&p, 1, 1) > 0) {
+        std::uint8_t b[1024];
+        const ssize_t r = read(master, b, sizeof b);
+        for (ssize_t k = 0; k < r; ++k) rx.push(b[k]);
+      }
+    }
+    const std::int64_t t0 = sslkit::monotonic_ns();
+    if (write(in[1], line.data(), line.size()) != static_cast<ssize_t>(line.size())) return 1;
+    bool found = false;
+    while (!found && sslkit::monotonic_ns() - t0 < 100'000'000) {
+      pollfd p{master, POLLIN, 0};
+      if (poll(&p, 1, 100) <= 0) continue;
+      std::uint8_t b[1024];
+      const ssize_t r = read(master, b, sizeof b);
+      const std::int64_t t1 = sslkit::monotonic_ns();
+      for (ssize_t k = 0; k < r; ++k) {
+        if (rx.push(b[k]) != CobsReceiver::Event::Frame) continue;
+        CommandFrame f;
+        if (decode_command(rx.data(), rx.size(), f) != Status::Ok) continue;
+        if (!found && f.count > 0 && f.robots[0].id == 0 && f.robots[0].vx == vx) {
+          lat.push_back(static_cast<double>(t1 - t0) * 1e-3);
+          found = true;
+        }
+      }
+    }
+    missed += !found;
+    next = t0 + step;
+  }
+  close(in[1]);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  close(master);
+  if (lat.empty()) {
+    std::fprintf(stderr, "no frames seen\n");
+    return 1;
+  }
+  std::sort(lat.begin(), lat.end());
+  auto pct = [&](double p) { return lat[std::min(lat.size() - 1, static_cast<std::size_t>(p * static_cast<double>(lat.size())))]; };
+  std::printf("commands %d, frames matched %zu, missed %d, input rate %.0f Hz\n", n, lat.size(), missed, rate);
+  std::printf("latency [us]: min %.1f  p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", lat.front(), pct(0.5), pct(0.9),
+              pct(0.99), lat.back());
+  std::printf("bar p99 <= 1000 us: %s\n", pct(0.99) <= 1000.0 ? "met" : "NOT met");
+  return missed == 0 && WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : 1;
+}
