@@ -52,6 +52,8 @@ bool decode_datagram(DatagramKind kind, std::string_view bytes, Envelope& env, s
   if (bytes.size() > kMaxDatagram) return fail("datagram larger than UDP allows");
   const char* p = bytes.data();
   int n = static_cast<int>(bytes.size());
+  // ParsePartial + IsInitialized: strict, without protobuf's ERROR line on stderr.
+  auto strict = [p, n](auto* m) { return m->ParsePartialFromArray(p, n) && m->IsInitialized(); };
   // Official messages are parsed strictly (required fields present): a datagram
   // missing them on a vision or referee port is garbage, not data.
   switch (kind) {
@@ -59,20 +61,20 @@ bool decode_datagram(DatagramKind kind, std::string_view bytes, Envelope& env, s
       if (!env.ParsePartialFromArray(p, n)) return fail("not an sslkit.Envelope");
       return true;
     case DatagramKind::kVision:
-      if (!env.mutable_vision()->ParseFromArray(p, n)) return fail("not an SSL_WrapperPacket");
+      if (!strict(env.mutable_vision())) return fail("not an SSL_WrapperPacket");
       return true;
     case DatagramKind::kVisionLegacy:
-      if (!env.mutable_vision_legacy()->ParseFromArray(p, n)) return fail("not a legacy SSL_WrapperPacket");
+      if (!strict(env.mutable_vision_legacy())) return fail("not a legacy SSL_WrapperPacket");
       return true;
     case DatagramKind::kReferee:
-      if (!env.mutable_referee()->ParseFromArray(p, n)) return fail("not a Referee message");
+      if (!strict(env.mutable_referee())) return fail("not a Referee message");
       return true;
     case DatagramKind::kTracked:
-      if (!env.mutable_tracked()->ParseFromArray(p, n)) return fail("not a TrackerWrapperPacket");
+      if (!strict(env.mutable_tracked())) return fail("not a TrackerWrapperPacket");
       return true;
     case DatagramKind::kGrsimStatus: {
       Robots_Status st;
-      if (!st.ParseFromArray(p, n)) return fail("not a grSim Robots_Status");
+      if (!strict(&st)) return fail("not a grSim Robots_Status");
       auto* fb = env.mutable_feedback();
       for (const auto& r : st.robots_status()) {
         if (r.robot_id() < 0) return fail("negative robot_id " + std::to_string(r.robot_id()));
@@ -85,7 +87,7 @@ bool decode_datagram(DatagramKind kind, std::string_view bytes, Envelope& env, s
     }
     case DatagramKind::kSimFeedback: {
       RobotControlResponse resp;
-      if (!resp.ParseFromArray(p, n)) return fail("not a RobotControlResponse");
+      if (!strict(&resp)) return fail("not a RobotControlResponse");
       auto* fb = env.mutable_feedback();
       for (const auto& r : resp.feedback()) {
         auto* f = fb->add_feedback();

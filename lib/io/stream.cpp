@@ -9,6 +9,8 @@
 #include <sys/stat.h>
 
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include "core/diag.hpp"
 #include "core/error.hpp"
@@ -28,20 +30,41 @@ constexpr std::size_t kChunk = 64 * 1024;
 class LenientResolver : public pbu::TypeResolver {
  public:
   explicit LenientResolver(pbu::TypeResolver* inner) : inner_(inner) {}
+  // Resolved types are cached: the converters ask for every nested type on every
+  // call, and building a Type from descriptors dominates the cost otherwise.
   pbu::Status ResolveMessageType(const std::string& url, google::protobuf::Type* type) override {
-    auto st = inner_->ResolveMessageType(url, type);
-    if (st.ok())
-      for (auto& f : *type->mutable_fields())
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = types_.find(url);
+    if (it == types_.end()) {
+      google::protobuf::Type t;
+      auto st = inner_->ResolveMessageType(url, &t);
+      if (!st.ok()) return st;
+      for (auto& f : *t.mutable_fields())
         if (f.cardinality() == google::protobuf::Field::CARDINALITY_REQUIRED)
           f.set_cardinality(google::protobuf::Field::CARDINALITY_OPTIONAL);
-    return st;
+      it = types_.emplace(url, std::move(t)).first;
+    }
+    *type = it->second;
+    return pbu::Status();
   }
   pbu::Status ResolveEnumType(const std::string& url, google::protobuf::Enum* e) override {
-    return inner_->ResolveEnumType(url, e);
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = enums_.find(url);
+    if (it == enums_.end()) {
+      google::protobuf::Enum en;
+      auto st = inner_->ResolveEnumType(url, &en);
+      if (!st.ok()) return st;
+      it = enums_.emplace(url, std::move(en)).first;
+    }
+    *e = it->second;
+    return pbu::Status();
   }
 
  private:
   std::unique_ptr<pbu::TypeResolver> inner_;
+  std::mutex mu_;
+  std::map<std::string, google::protobuf::Type> types_;
+  std::map<std::string, google::protobuf::Enum> enums_;
 };
 
 pbu::TypeResolver* resolver() {
@@ -115,18 +138,26 @@ bool envelope_from_json(std::string_view json, Envelope& env, std::string* error
   return true;
 }
 
+namespace {
+// Strict parse (required fields present) without protobuf's ERROR log line on
+// stderr: ParseFromString logs missing required fields, which would break the
+// tools' one-line `TOOL: warning: ...` format.
+template <class M>
+bool parse_strict(M* m, const std::string& bytes) {
+  return m->ParsePartialFromString(bytes) && m->IsInitialized();
+}
+}  // namespace
+
 void log_record_to_envelope(const LogRecord& rec, const std::string& source, Envelope& env) {
   env.Clear();
   env.set_t_ns(rec.t_ns);
   env.set_source(source);
   bool ok = false;
   switch (rec.type) {
-    case static_cast<int>(LogType::kVision2014): ok = env.mutable_vision()->ParseFromString(rec.payload); break;
-    case static_cast<int>(LogType::kRefbox2013): ok = env.mutable_referee()->ParseFromString(rec.payload); break;
-    case static_cast<int>(LogType::kTracker2020): ok = env.mutable_tracked()->ParseFromString(rec.payload); break;
-    case static_cast<int>(LogType::kVision2010):
-      ok = env.mutable_vision_legacy()->ParseFromString(rec.payload);
-      break;
+    case static_cast<int>(LogType::kVision2014): ok = parse_strict(env.mutable_vision(), rec.payload); break;
+    case static_cast<int>(LogType::kRefbox2013): ok = parse_strict(env.mutable_referee(), rec.payload); break;
+    case static_cast<int>(LogType::kTracker2020): ok = parse_strict(env.mutable_tracked(), rec.payload); break;
+    case static_cast<int>(LogType::kVision2010): ok = parse_strict(env.mutable_vision_legacy(), rec.payload); break;
     default: break;
   }
   if (!ok) {
