@@ -38,9 +38,10 @@ SimCommand move_to(const SimRobot& r, const Vec2& target, double orientation, do
   double dist = d.norm();
   // Square-root profile: the speed from which the robot can still brake to rest in `dist`.
   double v = std::min({s.vel_max, max_speed, std::sqrt(2 * 0.8 * s.brake * dist), 4.0 * dist});
-  Vec2 vel = dist > 1e-4 ? Vec2(d * (v / dist)) : Vec2(0, 0);
+  Vec2 vel = dist > 2e-3 ? Vec2(d * (v / dist)) : Vec2(0, 0);  // 2 mm: arrived
   double err = wrap_angle(orientation - r.orientation);
-  double w = std::clamp(6.0 * err, -s.vel_angular_max * 0.5, s.vel_angular_max * 0.5);
+  // Dead band: a robot within 3 mrad of its heading stops turning (saves work, no jitter).
+  double w = std::abs(err) < 0.003 ? 0.0 : std::clamp(6.0 * err, -s.vel_angular_max * 0.5, s.vel_angular_max * 0.5);
   return SimCommand::global(vel, w);
 }
 

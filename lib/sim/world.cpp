@@ -54,6 +54,9 @@ inline void approach(Vec2& v, const Vec2& target, double limit) {
   }
 }
 
+// [m] robot pairs further apart than this (plus their radii) along x are not measured.
+constexpr double kGapHorizon = 0.5;
+
 struct Segment {
   Vec2 a, b;
 };
@@ -75,6 +78,7 @@ World::World(WorldConfig cfg) : cfg_(std::move(cfg)), t_(cfg_.start_time) {
   sorted_.reserve(2 * kMaxRobotsPerTeam);
   events_.reserve(64);
   max_radius_ = std::max(cfg_.robot_blue.radius, cfg_.robot_yellow.radius);
+  max_speed_ = std::max(cfg_.robot_blue.vel_max, cfg_.robot_yellow.vel_max);
   traj_t0_ = t_;
 }
 
@@ -116,6 +120,7 @@ void World::set_present(int index, bool present) {
   sorted_.clear();
   for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
     if (robots_[i].present) sorted_.push_back(i);
+  next_collision_check_ = 0;
 }
 
 void World::teleport_robot(int index, const Vec2& pos, double orientation, const Vec2& vel,
@@ -129,6 +134,8 @@ void World::teleport_robot(int index, const Vec2& pos, double orientation, const
   r.vel_angular = vel_angular;
   r.cmd = SimCommand::stop();
   r.cmd_time = t_;
+  max_speed_ = std::max({max_speed_, r.spec->vel_max, vel.norm()});
+  next_collision_check_ = 0;
 }
 
 void World::set_command(int index, const SimCommand& cmd) {
@@ -196,6 +203,9 @@ void World::step_robots(double dt) {
   for (int i : sorted_) {
     SimRobot& r = robots_[i];
     const RobotSpec& s = *r.spec;
+    if (r.cmd.vel_angular == 0 && r.vel_angular == 0 && r.cmd.vel.x() == 0 && r.cmd.vel.y() == 0 &&
+        r.vel.x() == 0 && r.vel.y() == 0)
+      continue;  // at rest and told to stay
     Vec2 target = r.cmd.vel;
     double w_target = r.cmd.vel_angular;
     if (cfg_.command_timeout > 0 && t_ - r.cmd_time > cfg_.command_timeout) {
@@ -231,15 +241,35 @@ void World::step_robots(double dt) {
         r.vel.y() = 0;
       }
     }
-    if (r.vel_angular != 0) {
-      r.orientation = wrap_angle(r.orientation + r.vel_angular * dt);
-      r.cos_o = std::cos(r.orientation);
-      r.sin_o = std::sin(r.orientation);
-    }
+    if (r.vel_angular != 0) rotate_robot(r, r.vel_angular * dt);
   }
 }
 
+void World::rotate_robot(SimRobot& r, double delta) {
+  r.orientation += delta;
+  if (r.orientation > kPi) r.orientation -= 2 * kPi;
+  if (r.orientation <= -kPi) r.orientation += 2 * kPi;
+  if (std::abs(delta) > 0.05) {
+    r.cos_o = std::cos(r.orientation);
+    r.sin_o = std::sin(r.orientation);
+    return;
+  }
+  // Small step (|delta| <= 20 rad/s x 1 ms typically): rotate the cached heading by a
+  // Taylor polynomial (error < 1e-12) instead of calling sin/cos, the hot spot otherwise;
+  // one Newton step keeps it a unit vector.
+  double d2 = delta * delta;
+  double cd = 1 - d2 * (0.5 - d2 * (1.0 / 24 - d2 / 720));
+  double sd = delta * (1 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 / 5040)));
+  double c = r.cos_o * cd - r.sin_o * sd, s = r.sin_o * cd + r.cos_o * sd;
+  double k = 1.5 - 0.5 * (c * c + s * s);
+  r.cos_o = c * k;
+  r.sin_o = s * k;
+}
+
 void World::collide_robots() {
+  // Conservative skipping: after a check, no two robots can touch before the smallest
+  // gap has been closed at twice the highest possible speed.
+  if (steps_ < next_collision_check_) return;
   // Sweep and prune along x: the list stays nearly sorted, so insertion sort is O(n).
   for (std::size_t i = 1; i < sorted_.size(); ++i) {
     int v = sorted_[i];
@@ -252,6 +282,10 @@ void World::collide_robots() {
     sorted_[j] = v;
   }
   const double reach = 2 * max_radius_;
+  // Speeds never exceed max_speed_: commands are clamped to vel_max and inelastic
+  // contacts only share speed (teleports raise the bound and force a check).
+  const double vmax = max_speed_;
+  double min_d2 = kInf;
   // Two passes settle chains of three robots; each pass leaves every pair it saw touching.
   for (int pass = 0; pass < 2; ++pass) {
     bool any = false;
@@ -260,12 +294,16 @@ void World::collide_robots() {
       for (std::size_t j = i + 1; j < sorted_.size(); ++j) {
         SimRobot& b = robots_[sorted_[j]];
         double dx = b.pos.x() - a.pos.x();
-        if (dx >= reach) break;
+        if (dx >= reach + kGapHorizon) break;
         double dy = b.pos.y() - a.pos.y();
         double rr = a.spec->radius + b.spec->radius;
         double d2 = dx * dx + dy * dy;
-        if (d2 >= rr * rr) continue;
+        if (d2 >= rr * rr) {
+          min_d2 = std::min(min_d2, d2);
+          continue;
+        }
         any = true;
+        min_d2 = 0;
         double d = std::sqrt(d2);
         Vec2 n = d > 1e-9 ? Vec2(dx / d, dy / d) : Vec2(1, 0);
         double push = 0.5 * (rr - d);
@@ -292,6 +330,12 @@ void World::collide_robots() {
     }
     if (!any) break;
   }
+  // Pairs further apart in x than reach + horizon were not measured: their gap is >= horizon.
+  double min_gap = std::min(min_d2 > 0 ? std::sqrt(min_d2) - reach : 0.0, kGapHorizon);
+  double closing = 2 * vmax * cfg_.dt;
+  next_collision_check_ = steps_ + 1;
+  if (min_gap > 0 && closing > 0 && std::isfinite(min_gap))
+    next_collision_check_ += static_cast<std::uint64_t>(std::min(min_gap / closing, 1e6));
 }
 
 // ---------------------------------------------------------------- ball

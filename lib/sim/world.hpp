@@ -184,6 +184,7 @@ class World {
  private:
   void step_robots(double dt);
   void collide_robots();
+  static void rotate_robot(SimRobot& r, double delta);
   void step_ball(double dt);
   void try_kicks();
   void ball_robot_contacts();
@@ -210,6 +211,8 @@ class World {
   double max_z_since_touch_ = 0;
   std::vector<WorldEvent> events_;
   double max_radius_ = 0.09;
+  double max_speed_ = 3.0;  // [m/s] bound on every robot's speed
+  std::uint64_t next_collision_check_ = 0;  // step index of the next robot-robot check
 };
 
 }  // namespace sslkit::sim
