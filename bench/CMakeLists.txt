@@ -8,6 +8,7 @@ endfunction()
 # ssl-logcut: the log generator for scripts/bench-logcut.sh and the engine micro-benchmarks.
 add_executable(logcut_gen logcut_bench_gen.cpp)  # not bench_*: scripts/bench.sh runs those
 target_link_libraries(logcut_gen PRIVATE sslkit_io sslkit_warnings)
+sslkit_bench(bench_sim SOURCES sim_bench.cpp DEPS sslkit_sim sslkit_model)
 # ssl-radio: encode + send per cycle (bench_radio) and the command-in -> frame-out latency over a
 # pty with the real binary (radio_latency; not bench_*: it runs for ~10 s).
 sslkit_bench(bench_radio SOURCES radio_bench.cpp DEPS sslkit_radio sslkit_io util)
@@ -15,3 +16,5 @@ add_executable(radio_latency radio_latency.cpp)
 target_link_libraries(radio_latency PRIVATE sslkit_radio util sslkit_warnings)
 target_compile_definitions(radio_latency PRIVATE SSLKIT_TOOLS_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(radio_latency ssl-radio)
+# lib/io: log record reading, envelope JSON / binary conversion, each with a baseline.
+sslkit_bench(bench_io SOURCES io_bench.cpp DEPS sslkit_io)
