@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "ssl_gc_referee_message.pb.h"
+#include "logcut/wire.hpp"
 
 namespace sslkit::logcut {
 namespace {
@@ -17,32 +17,25 @@ bool iequal(std::string_view a, std::string_view b) {
 
 RefereeUpdate RefereeState::update(std::string_view payload) {
   RefereeUpdate u;
-  // One message object per thread, reused: referee messages arrive at ~60 Hz.
-  thread_local Referee msg;
-  if (!msg.ParsePartialFromArray(payload.data(), static_cast<int>(payload.size()))) return u;
-  if (!msg.has_command() && !msg.has_stage()) return u;  // not a referee message at all
+  const RefereeScan m = scan_referee(payload);
+  if (!m.ok) return u;  // not a referee message at all
   u.parsed = true;
-  const int command = msg.command();
-  const int stage = msg.stage();
-  const std::uint32_t counter = msg.command_counter();
-  u.new_command = !valid_ || command != command_ || counter != counter_;
-  u.stage_changed = !valid_ || stage != stage_;
-  const std::string& y = msg.yellow().name();
-  const std::string& b = msg.blue().name();
-  u.names_changed = !valid_ || y != yellow_ || b != blue_;
+  u.new_command = !valid_ || m.command != command_ || m.command_counter != counter_;
+  u.stage_changed = !valid_ || m.stage != stage_;
+  u.names_changed = !valid_ || m.yellow_name != yellow_ || m.blue_name != blue_;
   if (valid_ && !u.names_changed) {
-    u.yellow_goals = static_cast<int>(msg.yellow().score()) - static_cast<int>(yellow_score_);
-    u.blue_goals = static_cast<int>(msg.blue().score()) - static_cast<int>(blue_score_);
+    u.yellow_goals = static_cast<int>(m.yellow_score) - static_cast<int>(yellow_score_);
+    u.blue_goals = static_cast<int>(m.blue_score) - static_cast<int>(blue_score_);
   }
-  command_ = command;
-  stage_ = stage;
-  counter_ = counter;
+  command_ = m.command;
+  stage_ = m.stage;
+  counter_ = m.command_counter;
   if (u.names_changed) {
-    yellow_ = y;
-    blue_ = b;
+    yellow_.assign(m.yellow_name);
+    blue_.assign(m.blue_name);
   }
-  yellow_score_ = msg.yellow().score();
-  blue_score_ = msg.blue().score();
+  yellow_score_ = m.yellow_score;
+  blue_score_ = m.blue_score;
   valid_ = true;
   return u;
 }

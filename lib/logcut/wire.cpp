@@ -90,4 +90,31 @@ VisionScan scan_vision(std::string_view payload, bool detection_fields) {
   return s;
 }
 
+RefereeScan scan_referee(std::string_view payload) {
+  RefereeScan s;
+  bool inner_ok = true;
+  bool ok = for_each_field(payload, [&](std::uint32_t f, int wt, std::uint64_t v, std::string_view sub) {
+    if (wt == 0) {
+      if (f == 2) {
+        s.stage = static_cast<int>(v);
+        s.has_stage = true;
+      } else if (f == 4) {
+        s.command = static_cast<int>(v);
+        s.has_command = true;
+      } else if (f == 5) {
+        s.command_counter = static_cast<std::uint32_t>(v);
+      }
+    } else if (wt == 2 && (f == 7 || f == 8)) {
+      std::string_view& name = f == 7 ? s.yellow_name : s.blue_name;
+      std::uint32_t& score = f == 7 ? s.yellow_score : s.blue_score;
+      inner_ok = inner_ok && for_each_field(sub, [&](std::uint32_t g, int gwt, std::uint64_t gv, std::string_view gs) {
+        if (g == 1 && gwt == 2) name = gs;
+        else if (g == 2 && gwt == 0) score = static_cast<std::uint32_t>(gv);
+      });
+    }
+  });
+  s.ok = ok && inner_ok && (s.has_command || s.has_stage);
+  return s;
+}
+
 }  // namespace sslkit::logcut

@@ -20,4 +20,19 @@ struct VisionScan {
 // detection_fields = false looks at the top level only (geometry or not, faster).
 VisionScan scan_vision(std::string_view payload, bool detection_fields = true);
 
+struct RefereeScan {
+  bool ok = false;  // well-formed, with a command or a stage
+  bool has_command = false, has_stage = false;
+  int stage = 0;
+  int command = 0;
+  std::uint32_t command_counter = 0;
+  std::string_view yellow_name, blue_name;  // views into the payload
+  std::uint32_t yellow_score = 0, blue_score = 0;
+};
+
+// The fields of a Referee message that the cutter and `info` follow (stage 2,
+// command 4, command_counter 5, yellow/blue 7/8 with name 1 and score 2), without
+// building the message: referee messages come at ~60 Hz in every log.
+RefereeScan scan_referee(std::string_view payload);
+
 }  // namespace sslkit::logcut

@@ -112,5 +112,30 @@ TEST(LogcutWire, ScansVisionPackets) {
   EXPECT_TRUE(scan_vision("").ok);
 }
 
+TEST(LogcutWire, ScansRefereeMessagesLikeTheParser) {
+  using namespace test;
+  Ref r;
+  r.stage = Referee::NORMAL_SECOND_HALF;
+  r.command = Referee::INDIRECT_FREE_BLUE;  // deprecated 11
+  r.counter = 77;
+  r.yellow = "TIGERs Mannheim";
+  r.blue = "ER-Force";
+  r.yellow_score = 3;
+  r.blue_score = 2;
+  std::string p = referee_payload(kT0, r);
+  auto s = scan_referee(p);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.stage, 4);
+  EXPECT_EQ(s.command, 11);
+  EXPECT_EQ(s.command_counter, 77u);
+  EXPECT_EQ(s.yellow_name, "TIGERs Mannheim");
+  EXPECT_EQ(s.blue_name, "ER-Force");
+  EXPECT_EQ(s.yellow_score, 3u);
+  EXPECT_EQ(s.blue_score, 2u);
+  EXPECT_FALSE(scan_referee(p.substr(0, p.size() - 4)).ok);
+  EXPECT_FALSE(scan_referee("").ok);  // no command, no stage
+  EXPECT_FALSE(scan_referee(vision_payload(kT0, 1)).ok);
+}
+
 }  // namespace
 }  // namespace sslkit::logcut
