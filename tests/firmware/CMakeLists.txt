@@ -8,7 +8,7 @@ target_compile_options(test_firmware PRIVATE -Wno-double-promotion)
 
 # Emulation test: the emulation image on QEMU netduinoplus2, radio over USART2.
 add_executable(fw_emu_harness emu_harness.cpp)
-target_link_libraries(fw_emu_harness PRIVATE sslkit_fwcore sslkit_warnings)
+target_link_libraries(fw_emu_harness PRIVATE sslkit_fwcore sslkit_warnings nlohmann_json::nlohmann_json)
 target_include_directories(fw_emu_harness PRIVATE ${PROJECT_SOURCE_DIR}/lib)
 set(_emu_elf ${SSLKIT_FW_BINARY_DIR}/sslkit-fw-emu.elf)
 set(_qemu "")
@@ -19,3 +19,8 @@ endif()
 add_test(NAME firmware_emu_harness
   COMMAND fw_emu_harness --qemu "${_qemu}" --elf ${_emu_elf} --workdir ${CMAKE_CURRENT_BINARY_DIR}/emu)
 set_tests_properties(firmware_emu_harness PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS firmware)
+# The same image driven by the real ssl-radio over a pty (skips if not built).
+add_test(NAME firmware_emu_ssl_radio
+  COMMAND fw_emu_harness --qemu "${_qemu}" --elf ${_emu_elf} --workdir ${CMAKE_CURRENT_BINARY_DIR}/emu-radio
+          --ssl-radio ${CMAKE_BINARY_DIR}/bin/ssl-radio)
+set_tests_properties(firmware_emu_ssl_radio PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS firmware)

@@ -9,6 +9,10 @@
 // other robots' frames get no reply; decoded commands on the console; the
 // timing bench of one 1 kHz control step; the 100 ms watchdog stop; exit code.
 //
+// With --ssl-radio BIN the radio side is the real ssl-radio instead: USART2 is
+// a pty, `ssl-radio --out serial:PTY` is fed command lines on stdin, and its
+// feedback stream (stdout) is checked; then it is killed to prove the watchdog.
+//
 // Exit 0 = pass, 1 = fail, 77 = skipped (reason printed).
 #include <fcntl.h>
 #include <poll.h>
@@ -26,9 +30,12 @@
 #include <cstring>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/kinematics.hpp"
 #include "radio/codec.hpp"
@@ -93,7 +100,7 @@ struct Link {
 
   void pump(int ms) {
     pollfd p[2] = {{con, POLLIN, 0}, {radio_fd, POLLIN, 0}};
-    if (::poll(p, 2, ms) <= 0) return;
+    if (::poll(p, radio_fd >= 0 ? 2 : 1, ms) <= 0) return;
     char buf[4096];
     ssize_t n;
     while ((n = ::read(con, buf, sizeof buf)) > 0) {
@@ -101,7 +108,7 @@ struct Link {
       log.write(buf, n);
       log.flush();
     }
-    while ((n = ::read(radio_fd, buf, sizeof buf)) > 0)
+    while (radio_fd >= 0 && (n = ::read(radio_fd, buf, sizeof buf)) > 0)
       for (ssize_t i = 0; i < n; ++i)
         if (rx.push(static_cast<std::uint8_t>(buf[i])) == radio::CobsReceiver::Event::Frame)
           frames.emplace_back(rx.data(), rx.data() + rx.size());
@@ -168,15 +175,257 @@ long last_number_after(const std::string& text, const std::string& key) {
   return p == std::string::npos ? -1 : std::strtol(text.c_str() + p + key.size(), nullptr, 10);
 }
 
+
+// Starts QEMU (under `timeout -s KILL`) with USART1 on a unix socket, and USART2
+// on a unix socket or, with radio_pty set, on a pty whose path is returned.
+bool start(Qemu& q, Link& L, const std::string& qemu, const std::string& elf, const std::string& workdir,
+           std::string* radio_pty) {
+  ::mkdir(workdir.c_str(), 0755);
+  const std::string con_sock = workdir + "/con.sock", radio_sock = workdir + "/radio.sock";
+  ::unlink(con_sock.c_str());
+  ::unlink(radio_sock.c_str());
+  int out[2];
+  if (::pipe(out) != 0) return false;
+  q.pid = ::fork();
+  if (q.pid == 0) {
+    ::dup2(out[1], 1);
+    ::close(out[0]);
+    const std::string c1 = "socket,id=con,path=" + con_sock + ",server=on,wait=on";
+    const std::string c2 = radio_pty ? std::string("pty,id=radio")
+                                     : "socket,id=radio,path=" + radio_sock + ",server=on,wait=on";
+    // QEMU creates the chardevs in order and blocks on each wait=on socket until
+    // we connect: console first (we connect in that order); a pty goes before
+    // it so its name is printed before QEMU blocks.
+    std::vector<std::string> args = {"timeout", "-s", "KILL", "50", qemu, "-M", "netduinoplus2",
+        "-display", "none", "-monitor", "none", "-chardev", radio_pty ? c2 : c1,
+        "-chardev", radio_pty ? c1 : c2, "-serial", "chardev:con", "-serial", "chardev:radio",
+        "-semihosting-config", "enable=on,target=native", "-icount", "shift=0,sleep=off", "-kernel", elf};
+    std::vector<char*> av;
+    for (auto& a : args) av.push_back(a.data());
+    av.push_back(nullptr);
+    ::execvp("timeout", av.data());
+    std::perror("exec timeout");
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  if (radio_pty) {
+    // QEMU prints "char device redirected to /dev/pts/N (label radio)" on stdout.
+    std::string text;
+    for (auto end = Clock::now() + std::chrono::seconds(10); Clock::now() < end;) {
+      pollfd p{out[0], POLLIN, 0};
+      if (::poll(&p, 1, 50) > 0) {
+        char buf[256];
+        const ssize_t n = ::read(out[0], buf, sizeof buf);
+        if (n <= 0) break;
+        text.append(buf, static_cast<std::size_t>(n));
+      }
+      std::smatch m;
+      if (std::regex_search(text, m, std::regex("redirected to (/dev/pts/[0-9]+)"))) {
+        *radio_pty = m[1];
+        break;
+      }
+    }
+    if (radio_pty->empty()) {
+      std::printf("FAIL: QEMU did not report its pty (stdout: %s)\n", text.c_str());
+      return false;
+    }
+  }
+  L.log.open(workdir + "/uart1.log", std::ios::binary | std::ios::trunc);
+  L.con = connect_unix(con_sock, 10000);
+  if (!radio_pty) L.radio_fd = L.con >= 0 ? connect_unix(radio_sock, 10000) : -1;
+  if (L.con < 0 || (!radio_pty && L.radio_fd < 0)) {
+    std::printf("FAIL: could not connect to QEMU's sockets in %s\n", workdir.c_str());
+    return false;
+  }
+  return true;
+}
+
+// A running ssl-radio with stdin/stdout/stderr pipes.
+struct SslRadio {
+  pid_t pid = -1;
+  int in = -1, out = -1, err = -1;
+  std::string out_text, err_text;
+  bool start(const std::string& bin, const std::string& pty) {
+    int i[2], o[2], e[2];
+    if (::pipe(i) || ::pipe(o) || ::pipe(e)) return false;
+    pid = ::fork();
+    if (pid == 0) {
+      ::dup2(i[0], 0);
+      ::dup2(o[1], 1);
+      ::dup2(e[1], 2);
+      for (int fd : {i[0], i[1], o[0], o[1], e[0], e[1]}) ::close(fd);
+      const std::string outarg = "serial:" + pty;
+      // --timeout 2000: the host-side staleness limit is not under test here, and a
+      // loaded CI machine must not turn our paced commands into timeout frames.
+      ::execl(bin.c_str(), bin.c_str(), "--out", outarg.c_str(), "--rate", "100", "--timeout", "2000",
+              "--team", "blue", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(i[0]);
+    ::close(o[1]);
+    ::close(e[1]);
+    in = i[1];
+    out = o[0];
+    err = e[0];
+    ::fcntl(out, F_SETFL, O_NONBLOCK);
+    ::fcntl(err, F_SETFL, O_NONBLOCK);
+    return pid > 0;
+  }
+  void drain() {
+    char buf[4096];
+    ssize_t n;
+    while (out >= 0 && (n = ::read(out, buf, sizeof buf)) > 0) out_text.append(buf, static_cast<std::size_t>(n));
+    while (err >= 0 && (n = ::read(err, buf, sizeof buf)) > 0) err_text.append(buf, static_cast<std::size_t>(n));
+  }
+  void send(const std::string& line) {
+    const std::string l = line + "\n";
+    if (::write(in, l.data(), l.size()) != static_cast<ssize_t>(l.size())) std::printf("short write to ssl-radio\n");
+  }
+  void close_stdin() {
+    ::close(in);
+    in = -1;
+  }
+  int wait_exit(int ms) {
+    for (auto end = Clock::now() + std::chrono::milliseconds(ms); Clock::now() < end;) {
+      int st = 0;
+      drain();
+      if (::waitpid(pid, &st, WNOHANG) == pid) {
+        pid = -1;
+        drain();
+        return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return -1;
+  }
+  void kill9() {
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+      pid = -1;
+    }
+  }
+  ~SslRadio() {
+    kill9();
+    for (int fd : {in, out, err})
+      if (fd >= 0) ::close(fd);
+  }
+};
+
+std::size_t count_of(const std::string& text, const std::regex& re, std::size_t from = 0) {
+  const std::string sub = text.substr(std::min(from, text.size()));
+  return static_cast<std::size_t>(std::distance(std::sregex_iterator(sub.begin(), sub.end(), re),
+                                                std::sregex_iterator()));
+}
+
+// Paces command lines into ssl-radio until the firmware has applied `cmds`
+// commands since `from` and `emu_ms` of emulated time have passed.
+void drive(SslRadio& r, Link& L, std::size_t from, std::size_t cmds, long emu_ms, const std::string& json) {
+  const std::regex cmd_re("cmd t=");
+  long t0 = -1;
+  for (auto end = Clock::now() + std::chrono::seconds(20); Clock::now() < end;) {
+    r.send(json);
+    r.drain();
+    L.pump(20);
+    const std::size_t p = L.console.find("cmd t=", from);
+    if (p != std::string::npos && t0 < 0) t0 = std::strtol(L.console.c_str() + p + 6, nullptr, 10);
+    const long t = last_number_after(L.console, "cmd t=");
+    if (t0 >= 0 && count_of(L.console, cmd_re, from) >= cmds && t - t0 >= emu_ms) return;
+  }
+}
+
+int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::string& workdir,
+                  const std::string& bin) {
+  if (::access(bin.c_str(), X_OK) != 0) {
+    std::printf("SKIP: %s not built\n", bin.c_str());
+    return 77;
+  }
+  Qemu q;
+  Link L;
+  std::string pty;
+  if (!start(q, L, qemu, elf, workdir, &pty)) return 1;
+  check(L.wait_console("fw ready id=3", 0, 15000), "firmware printed its ready line (radio on " + pty + ")");
+  const float vx = 0.5f, vy = 0.2f, w = 1.0f;
+  const std::string json =
+      "{\"commands\":{\"team\":\"BLUE\",\"commands\":[{\"id\":3,\"vel_forward\":0.5,\"vel_left\":0.2,"
+      "\"vel_angular\":1.0,\"kick\":\"KICK_NONE\",\"charge\":true}]}}";
+
+  // Run 1: ssl-radio drives the robot, then stdin closes: stop frames, exit 0.
+  {
+    SslRadio r;
+    check(r.start(bin, pty), "ssl-radio started: --out serial:" + pty);
+    drive(r, L, 0, 30, 300, json);
+    r.close_stdin();
+    const int code = r.wait_exit(10000);
+    check(code == 0, "ssl-radio exited 0 after EOF (got " + std::to_string(code) + "; stderr: " + r.err_text + ")");
+    L.pump(200);
+    const std::size_t cmds = count_of(L.console, std::regex(
+        "cmd t=[0-9]+ seq=[0-9]+ vx=0\\.500 vy=0\\.200 w=1\\.000 kick=0\\.00/flat trig=off charge=1 drib=0\\.00 flags=1"));
+    check(cmds >= 30, "firmware decoded " + std::to_string(cmds) + " ssl-radio commands (vx 0.5, vy 0.2, w 1.0)");
+    check(L.wait_console("stop flag t=", 0, 5000), "ssl-radio's stop frames stopped the motors at once");
+    // Feedback envelopes from ssl-radio's stdout.
+    std::size_t fbs = 0;
+    std::vector<float> wheels;
+    std::istringstream lines(r.out_text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      const auto j = nlohmann::json::parse(line, nullptr, false);
+      if (j.is_discarded() || !j.contains("feedback")) continue;
+      for (const auto& f : j["feedback"].value("feedback", nlohmann::json::array())) {
+        if (f.value("id", 0) != 3) continue;
+        ++fbs;
+        const char* key = f.contains("wheel_speeds") ? "wheel_speeds" : "wheelSpeeds";
+        if (f.contains(key) && f[key].size() == 4) {
+          std::vector<float> ws;
+          for (const auto& x : f[key]) ws.push_back(x.get<float>());
+          const char* bk = f.contains("battery") ? "battery" : "battery";
+          if (f.value(bk, 0.0f) > 15.0f && ws[0] != 0.0f) wheels = ws;  // last one while driving
+        }
+      }
+    }
+    check(fbs >= 20, "ssl-radio printed " + std::to_string(fbs) + " feedback messages from robot 3");
+    const fw::WheelArray sp = fw::Kinematics().to_wheels({vx, vy, w});
+    bool ok = wheels.size() == 4;
+    std::string got;
+    for (std::size_t i = 0; i < wheels.size(); ++i) {
+      got += std::to_string(wheels[i]) + "/" + std::to_string(sp[i]) + " ";
+      ok = ok && std::fabs(wheels[i] - sp[i]) <= 0.1f * std::fabs(sp[i]) + 0.3f;
+    }
+    check(ok, "feedback wheel speeds through ssl-radio reach the set-points (got/want: " + got + ")");
+  }
+
+  // Run 2: the host dies (SIGKILL, no stop frames): the watchdog stops the robot.
+  {
+    SslRadio r;
+    const std::size_t from = L.console.size();
+    check(r.start(bin, pty), "ssl-radio restarted");
+    drive(r, L, from, 10, 50, json);
+    r.kill9();
+    const std::string wd = L.wait_line("watchdog: stop", from, 20000);
+    check(!wd.empty(), "watchdog fired after the host died: " + wd);
+    const std::size_t wp = L.console.find("watchdog: stop", from);
+    const long t_stop = last_number_after(wd, "stop t=");
+    const long t_cmd = last_number_after(L.console.substr(0, wp), "cmd t=");
+    check(last_number_after(wd, "last=") == t_cmd && t_stop - t_cmd <= 100 && t_stop - t_cmd >= 99,
+          "motors stopped " + std::to_string(t_stop - t_cmd) + " ms (emulated) after ssl-radio's last frame (bar 100 ms)");
+  }
+  L.send_console("quit 0");
+  const int code = q.wait_exit(10000);
+  check(code == 0, "QEMU exited with the firmware's code 0 (got " + std::to_string(code) + ")");
+  std::printf("%d passed, %d failed (console log: %s/uart1.log)\n", g_pass, g_fail, workdir.c_str());
+  return g_fail == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string qemu, elf, workdir = "fw-emu";
+  std::string qemu, elf, workdir = "fw-emu", ssl_radio;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--qemu") qemu = argv[i + 1];
     else if (k == "--elf") elf = argv[i + 1];
     else if (k == "--workdir") workdir = argv[i + 1];
+    else if (k == "--ssl-radio") ssl_radio = argv[i + 1];
   }
   if (qemu.empty() || ::access(qemu.c_str(), X_OK) != 0) {
     std::printf("SKIP: qemu-system-arm not found (scripts/setup.sh installs qemu-system-arm)\n");
@@ -187,36 +436,10 @@ int main(int argc, char** argv) {
                 elf.c_str());
     return 77;
   }
-  ::mkdir(workdir.c_str(), 0755);
-  const std::string con_sock = workdir + "/con.sock", radio_sock = workdir + "/radio.sock";
-  ::unlink(con_sock.c_str());
-  ::unlink(radio_sock.c_str());
-
+  if (!ssl_radio.empty()) return run_ssl_radio(qemu, elf, workdir, ssl_radio);
   Qemu q;
-  q.pid = ::fork();
-  if (q.pid == 0) {
-    const std::string c1 = "socket,id=con,path=" + con_sock + ",server=on,wait=on";
-    const std::string c2 = "socket,id=radio,path=" + radio_sock + ",server=on,wait=on";
-    std::vector<std::string> args = {"timeout", "-s", "KILL", "50", qemu, "-M", "netduinoplus2",
-        "-display", "none", "-monitor", "none", "-chardev", c1, "-serial", "chardev:con",
-        "-chardev", c2, "-serial", "chardev:radio", "-semihosting-config", "enable=on,target=native",
-        "-icount", "shift=0,sleep=off", "-kernel", elf};
-    std::vector<char*> av;
-    for (auto& a : args) av.push_back(a.data());
-    av.push_back(nullptr);
-    ::execvp("timeout", av.data());
-    std::perror("exec timeout");
-    ::_exit(127);
-  }
-
   Link L;
-  L.log.open(workdir + "/uart1.log", std::ios::binary | std::ios::trunc);
-  L.con = connect_unix(con_sock, 10000);
-  L.radio_fd = L.con >= 0 ? connect_unix(radio_sock, 10000) : -1;
-  if (L.con < 0 || L.radio_fd < 0) {
-    std::printf("FAIL: could not connect to QEMU's sockets in %s\n", workdir.c_str());
-    return 1;
-  }
+  if (!start(q, L, qemu, elf, workdir, /*radio_pty=*/nullptr)) return 1;
   // QEMU drops bytes sent before the USARTs are enabled: wait for the banner.
   check(L.wait_console("fw ready id=3", 0, 15000), "firmware printed its ready line");
 
