@@ -1,3 +1,4 @@
 sslkit_module(plan
-  SOURCES maxq.cpp
-  DEPS sslkit_core sslkit_geom)
+  SOURCES maxq.cpp rules_check.cpp race.cpp routines.cpp defense.cpp opponent.cpp
+          freekick_domain.cpp freekick_planner.cpp
+  DEPS sslkit_core sslkit_geom sslkit_model nlohmann_json::nlohmann_json)

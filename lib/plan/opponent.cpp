@@ -1,0 +1,148 @@
+#include "plan/opponent.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace sslkit::plan {
+
+const char* action_type_name(ActionType t) {
+  switch (t) {
+    case ActionType::kAny: return "any";
+    case ActionType::kPass: return "pass";
+    case ActionType::kLob: return "lob";
+    case ActionType::kShoot: return "shoot";
+    case ActionType::kDribble: return "dribble";
+    case ActionType::kWait: return "wait";
+  }
+  return "?";
+}
+
+std::string InitialAction::describe() const {
+  if (!forced()) return "";
+  std::string s = action_type_name(type);
+  if (!role.empty()) s += "(" + role + ")";
+  return s;
+}
+
+bool glob_match(const std::string& p, const std::string& s) {
+  // Iterative wildcard match with backtracking to the last '*'.
+  std::size_t i = 0, j = 0, star = std::string::npos, mark = 0;
+  while (j < s.size()) {
+    if (i < p.size() && p[i] == s[j]) ++i, ++j;
+    else if (i < p.size() && p[i] == '*') star = i++, mark = j;
+    else if (star != std::string::npos) i = star + 1, j = ++mark;
+    else return false;
+  }
+  while (i < p.size() && p[i] == '*') ++i;
+  return i == p.size();
+}
+
+namespace {
+bool matches(const std::string& pat, const Routine& r) {
+  if (pat.rfind("zone:", 0) == 0) return pat.substr(5) == zone_name(r.zone);
+  return glob_match(pat, r.name);
+}
+}  // namespace
+
+bool OpponentConfig::allowed(const Routine& r) const {
+  for (const auto& d : deny)
+    if (matches(d, r)) return false;
+  if (allow.empty()) return true;
+  for (const auto& a : allow)
+    if (matches(a, r)) return true;
+  return false;
+}
+
+namespace {
+using nlohmann::json;
+std::vector<std::string> strings(const json& j, const std::string& where) {
+  if (!j.is_array()) throw DataError("expected an array of strings", where);
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_string()) throw DataError("expected a string", where + "[" + std::to_string(i) + "]");
+    v.push_back(j[i].get<std::string>());
+  }
+  return v;
+}
+double num(const json& j, const char* key, double dflt, const std::string& where) {
+  if (!j.contains(key)) return dflt;
+  if (!j[key].is_number()) throw DataError("expected a number", where + "." + key);
+  return j[key].get<double>();
+}
+}  // namespace
+
+OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where) {
+  OpponentConfig c;
+  if (!j.is_object()) throw DataError("expected an object", where);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    static const char* keys[] = {"name", "description", "initial_action", "allow", "deny", "defense", "model", "rewards"};
+    bool ok = false;
+    for (const char* k : keys) ok |= it.key() == k;
+    if (!ok) throw DataError("unknown field '" + it.key() + "'", where);
+  }
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) throw DataError("expected a string", where + ": name");
+    c.name = j["name"].get<std::string>();
+  }
+  if (j.contains("initial_action") && !j["initial_action"].is_null()) {
+    const json& a = j["initial_action"];
+    std::string w = where + ": initial_action";
+    if (!a.is_object() || !a.contains("type") || !a["type"].is_string())
+      throw DataError("expected {\"type\": \"pass|lob|shoot|dribble|wait\", \"role\": ...}", w);
+    std::string t = a["type"].get<std::string>();
+    bool found = false;
+    for (ActionType x : {ActionType::kAny, ActionType::kPass, ActionType::kLob, ActionType::kShoot,
+                         ActionType::kDribble, ActionType::kWait})
+      if (t == action_type_name(x)) c.initial.type = x, found = true;
+    if (!found) throw DataError("unknown action type '" + t + "'", w + ".type");
+    if (a.contains("role")) {
+      if (!a["role"].is_string()) throw DataError("expected a string", w + ".role");
+      c.initial.role = a["role"].get<std::string>();
+    }
+  }
+  if (j.contains("allow")) c.allow = strings(j["allow"], where + ": allow");
+  if (j.contains("deny")) c.deny = strings(j["deny"], where + ": deny");
+  if (j.contains("defense")) c.defense = DefenseSetup::from_json(j["defense"], where + ": defense");
+  if (j.contains("model")) {
+    const json& m = j["model"];
+    std::string w = where + ": model";
+    if (!m.is_object()) throw DataError("expected an object", w);
+    c.model.acc = num(m, "acc", c.model.acc, w);
+    c.model.brake = num(m, "brake", c.model.acc, w);
+    c.model.vel = num(m, "vel", c.model.vel, w);
+    c.model.reaction_delay = num(m, "delay", c.model.reaction_delay, w);
+    if (c.model.acc <= 0 || c.model.brake <= 0 || c.model.vel <= 0 || c.model.reaction_delay < 0)
+      throw DataError("acc, brake, vel must be > 0 and delay >= 0", w);
+  }
+  if (j.contains("rewards")) {
+    const json& r = j["rewards"];
+    std::string w = where + ": rewards";
+    if (!r.is_object()) throw DataError("expected an object", w);
+    Rewards& x = c.rewards;
+    x.step = num(r, "step", x.step, w);
+    x.goal = num(r, "goal", x.goal, w);
+    x.pass = num(r, "pass", x.pass, w);
+    x.intercepted = num(r, "intercepted", x.intercepted, w);
+    x.out = num(r, "out", x.out, w);
+    x.loose = num(r, "loose", x.loose, w);
+    x.saved = num(r, "saved", x.saved, w);
+    x.timeout = num(r, "timeout", x.timeout, w);
+  }
+  return c;
+}
+
+OpponentConfig OpponentConfig::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open opponent file", path);
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw DataError(std::string("invalid JSON: ") + e.what(), path + ": byte " + std::to_string(e.byte));
+  }
+  return from_json(j, path);
+}
+
+}  // namespace sslkit::plan

@@ -1,0 +1,54 @@
+#pragma once
+// Per-opponent configuration (data/opponents/*.json; schema in docs/tools/ssl-plan-freekick.md):
+// the SRC "initial action" that forces the place kicker's first action (the paper's Table 4
+// change), allow/deny lists of routines, our defence set-up at THEIR free kicks, the model of
+// how THEY react at ours, and the planner's reward weights.
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "plan/defense.hpp"
+#include "plan/routines.hpp"
+
+namespace sslkit::plan {
+
+enum class ActionType { kAny, kPass, kLob, kShoot, kDribble, kWait };
+const char* action_type_name(ActionType t);
+
+struct InitialAction {
+  ActionType type = ActionType::kAny;  // kAny: the planner decides
+  std::string role;                    // receiver role for pass/lob ("" = any receiver)
+  bool forced() const { return type != ActionType::kAny; }
+  std::string describe() const;        // e.g. "pass(far-post)", "" when not forced
+};
+
+// Reward weights (PLANNING.md: -1 per primitive; the goal must dominate).
+struct Rewards {
+  double step = -1;           // per primitive
+  double goal = 1000;
+  double pass = 30;           // a pass that gets through the opponents
+  double intercepted = -100;
+  double out = -50;
+  double loose = -20;
+  double saved = -10;         // shot saved or blocked
+  double timeout = -200;      // the restart deadline passed
+};
+
+struct OpponentConfig {
+  std::string name = "default";
+  InitialAction initial;
+  std::vector<std::string> allow;  // patterns: routine name with '*' wildcards or "zone:ZONE"; empty = all
+  std::vector<std::string> deny;
+  DefenseSetup defense;            // OUR set-up when THEY take a free kick
+  MotionLimits model = MotionLimits::opponent();  // how THEIR robots move after our kick (races)
+  Rewards rewards;
+
+  bool allowed(const Routine& r) const;
+  static OpponentConfig from_json(const nlohmann::json& j, const std::string& where);
+  static OpponentConfig load(const std::string& path);
+};
+
+// '*' matches any run of characters.
+bool glob_match(const std::string& pattern, const std::string& s);
+
+}  // namespace sslkit::plan

@@ -1,0 +1,65 @@
+#pragma once
+// The interception race of one kick (PLANNING.md §3.4): ball arrival times from lib/model
+// (two-phase flat ball, fixed-loss chip hops) against every robot's bang-bang time with its
+// reaction delay; each opponent's chance to cut the ball is a logistic of its best slack
+// (ball time minus robot time, at the points where the ball is low enough to touch).
+// One call is one planner "roll-out". Attacking frame: the opponent goal is at +x.
+#include <array>
+
+#include "geom/field.hpp"
+#include "model/ball_model.hpp"
+#include "model/robot_model.hpp"
+#include "plan/world.hpp"
+
+namespace sslkit::plan {
+
+struct RaceParams {
+  BallParams ball;                                     // lib/model defaults (TIGERs 2025)
+  MotionLimits own = MotionLimits::own();              // our receivers
+  MotionLimits opp = MotionLimits::opponent();         // opponents (incl. reaction delay)
+  double slack_scale = 0.15;     // [s] logistic scale of the race (PLANNING.md: 0.1-0.2 s)
+  double reach = 0.09;           // [m] robot centre to ball contact
+  int samples = 8;               // points along the ball path checked per opponent
+  double shot_sigma = 0.035;     // [rad] kick direction noise (1 sigma) for shots
+  double chip_elevation = 0.7853981633974483;  // [rad] 45 degrees
+  double goalie_bonus = 0.1;     // [s] a keeper dives: counts as this much faster on the goal line
+};
+
+struct Kick {
+  Vec2 from = Vec2::Zero();
+  Vec2 target = Vec2::Zero();  // receive point (pass/lob) or aim point on the goal line (shot)
+  double speed = 0;            // 3-D kick speed [m/s]
+  bool chip = false;
+  double heading() const { return angle_of(target - from); }
+};
+
+struct RaceResult {
+  double p_success = 0;  // received by the receiver, or goal
+  double p_out = 0;      // out of play (or shot wide)
+  double p_loose = 0;    // nobody controls it in time (pass: rolls on; shot: stops short)
+  int n = 0;             // opponents considered
+  std::array<double, kMaxRobots> p_intercept{};  // by opponent j (ordered race already applied)
+  double p_intercepted = 0;                      // sum of p_intercept
+  std::array<Vec2, kMaxRobots> where{};          // where opponent j would cut the ball
+  std::array<double, kMaxRobots> when{};         // [s] after the kick
+  double t_arrival = 0;   // [s] ball at the target (or stop time if it stops short)
+  Vec2 arrival = Vec2::Zero();  // where the receiver takes it
+  double best_slack = -1e9;     // best opponent slack [s] (> 0: an opponent is early)
+  double receiver_slack = 0;    // ball time minus receiver time at the target [s]
+};
+
+// Kick speed that makes a flat ball arrive at `dist` with about `arrive_speed` (clamped).
+double flat_speed_for(double dist, double arrive_speed, double max_speed, const BallParams& prm);
+// 3-D chip speed whose first touchdown is at `dist` (45 degrees, no drag).
+double chip_speed_for(double dist, double elevation);
+
+// Pass or lob to our robot `receiver` (index into s.ours).
+RaceResult pass_race(const FkState& s, const Kick& k, int receiver, const RaceParams& p, const Field& f);
+// Shot at the goal at +x.
+RaceResult shot_race(const FkState& s, const Kick& k, const RaceParams& p, const Field& f);
+
+// Probability a shot from `from` scores, maximised over `targets` aim points (a heuristic).
+double best_shot_probability(const FkState& s, const Vec2& from, double speed, int targets,
+                             const RaceParams& p, const Field& f);
+
+}  // namespace sslkit::plan

@@ -1,0 +1,346 @@
+// The free-kick hierarchy: routines as data, races, rules, initial actions, determinism.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "fk_fixture.hpp"
+#include "plan/freekick_planner.hpp"
+
+using namespace sslkit;
+using namespace sslkit::plan;
+using fk_test::corner_state;
+using fk_test::routines_path;
+
+namespace {
+
+TEST(PlanRoutines, BookLoadsUnderEveryRuleSet) {
+  for (const char* name : {"2017", "div-a", "div-b"}) {
+    RuleSet rules = *RuleSet::named(name);
+    RoutineBook book = RoutineBook::load(routines_path(), rules);
+    ASSERT_EQ(book.routines.size(), 60u) << name;
+    int zones[4] = {0, 0, 0, 0};
+    for (const auto& r : book.routines) ++zones[static_cast<int>(r.zone)];
+    for (int z : zones) EXPECT_EQ(z, 15);
+  }
+}
+
+nlohmann::json one_routine(const nlohmann::json& role) {
+  return {{"routines", {{{"name", "bad-one"}, {"zone", "corner"}, {"roles", {role}}}}}};
+}
+
+std::string load_error(const nlohmann::json& j) {
+  try {
+    RoutineBook::from_json(j, RuleSet::division_b(), "test.json");
+  } catch (const DataError& e) {
+    return e.message();
+  }
+  return "";
+}
+
+TEST(PlanRoutines, ValidationNamesTheRoutineAndTheField) {
+  // A receiver inside the opponent defence area.
+  std::string e = load_error(one_routine(
+      {{"name", "keeper-spot"}, {"behavior", "receive"}, {"target", {{"frame", "goal"}, {"x", 0.3}, {"y", 0.0}}}}));
+  EXPECT_NE(e.find("routine 'bad-one' (#0)"), std::string::npos) << e;
+  EXPECT_NE(e.find("roles[0] 'keeper-spot'.start"), std::string::npos) << e;  // start defaults to target
+  EXPECT_NE(e.find("defense-area"), std::string::npos) << e;
+  // Outside the field.
+  e = load_error(one_routine(
+      {{"name", "far"}, {"behavior", "receive"}, {"target", {{"frame", "goal"}, {"x", 2.0}, {"y", 3.5}}}}));
+  EXPECT_NE(e.find("out-of-field"), std::string::npos) << e;
+  // Within 0.5 m of the ball (corner reference ball at (4.3, 2.8) in Div B).
+  e = load_error(one_routine(
+      {{"name", "close"}, {"behavior", "receive"}, {"target", {{"frame", "ball"}, {"x", -0.3}, {"y", 0.0}}}}));
+  EXPECT_NE(e.find("keep-out"), std::string::npos) << e;
+  // Unknown behaviour, missing field, too many roles.
+  e = load_error(one_routine({{"name", "x"}, {"behavior", "dance"}, {"target", {{"x", 2}, {"y", 0}}}}));
+  EXPECT_NE(e.find("roles[0].behavior"), std::string::npos) << e;
+  e = load_error(one_routine({{"name", "x"}, {"behavior", "receive"}}));
+  EXPECT_NE(e.find("roles[0].target"), std::string::npos) << e;
+  nlohmann::json role = {{"name", "a"}, {"behavior", "support"}, {"target", {{"frame", "area"}, {"x", 1.5}, {"y", 0}}}};
+  nlohmann::json many = {{"routines", {{{"name", "crowd"}, {"zone", "central"}, {"roles", nlohmann::json::array()}}}}};
+  for (int i = 0; i < 5; ++i) {
+    role["name"] = "r" + std::to_string(i);
+    role["target"]["y"] = -1.0 + 0.5 * i;
+    many["routines"][0]["roles"].push_back(role);
+  }
+  e = load_error(many);
+  EXPECT_NE(e.find("5 roles but only 4"), std::string::npos) << e;
+  // Duplicate names.
+  nlohmann::json dup = {{"routines", {{{"name", "a"}, {"zone", "corner"}, {"roles", nlohmann::json::array()}},
+                                      {{"name", "a"}, {"zone", "corner"}, {"roles", nlohmann::json::array()}}}}};
+  e = load_error(dup);
+  EXPECT_NE(e.find("duplicate"), std::string::npos) << e;
+}
+
+TEST(PlanRoutines, ZonesFollowTheBall) {
+  Field f = Field::division_b();
+  EXPECT_EQ(classify_zone({4.3, 2.8}, f), Zone::kCorner);
+  EXPECT_EQ(classify_zone({2.0, 2.8}, f), Zone::kSide);
+  EXPECT_EQ(classify_zone({2.0, 0.2}, f), Zone::kCentral);
+  EXPECT_EQ(classify_zone({-2.0, 2.0}, f), Zone::kOwnHalf);
+  RolePoint p{Frame::kGoal, {1.0, 1.0}};
+  EXPECT_TRUE(p.resolve({4.0, -2.0}, f).isApprox(Vec2(3.5, -1.0)));  // mirrored to the ball's side
+}
+
+TEST(PlanRace, AnOpponentInTheLaneCutsThePass) {
+  Field f = Field::division_b();
+  FkState s;
+  s.ball = Vec2(0, 0);
+  s.n_ours = 2;
+  s.ours[0] = fk_test::bot(0, 0, 0);
+  s.ours[1] = fk_test::bot(3, 0, 1);
+  s.n_theirs = 1;
+  s.theirs[0] = fk_test::bot(1.5, 2.5, 0);  // far from the lane
+  RaceParams p;
+  Kick k{{0, 0}, {3, 0}, 4.0, false};
+  RaceResult far = pass_race(s, k, 1, p, f);
+  s.theirs[0].pos = Vec2(1.5, 0.05);  // standing in the lane: its hull is on the path
+  RaceResult in = pass_race(s, k, 1, p, f);
+  EXPECT_GT(far.p_success, 0.9);
+  EXPECT_LT(in.p_success, 0.2);
+  EXPECT_GT(in.p_intercepted, 0.8);
+  EXPECT_NEAR(in.p_success + in.p_intercepted + in.p_out + in.p_loose, 1.0, 1e-9);
+  // A chip over the same opponent is not cut where the ball is high.
+  Kick chip{{0, 0}, {3, 0}, chip_speed_for(2.7, p.chip_elevation), true};
+  RaceResult lob = pass_race(s, chip, 1, p, f);
+  EXPECT_LT(lob.p_intercepted, in.p_intercepted);
+}
+
+TEST(PlanRace, ShotsScoreOnlyPastTheKeeper) {
+  Field f = Field::division_b();
+  FkState s;
+  s.ball = Vec2(3.0, 0);
+  s.n_theirs = 1;
+  s.theirs[0] = fk_test::bot(4.4, 1.2, 0);  // keeper out of position
+  s.goalie_theirs = 0;
+  RaceParams p;
+  Kick k{{3.0, 0}, {4.5, -0.3}, 6.5, false};
+  RaceResult open = shot_race(s, k, p, f);
+  s.theirs[0].pos = Vec2(4.35, -0.25);  // keeper in the way
+  RaceResult blocked = shot_race(s, k, p, f);
+  EXPECT_GT(open.p_success, 0.6);
+  EXPECT_LT(blocked.p_success, open.p_success * 0.5);
+  Kick wide{{3.0, 0}, {4.5, 1.5}, 6.5, false};
+  EXPECT_LT(shot_race(s, wide, p, f).p_success, 0.05);
+}
+
+struct Env {
+  RuleSet rules;
+  RoutineBook book;
+  OpponentConfig opp;
+  explicit Env(const char* rs) : rules(*RuleSet::named(rs)), book(RoutineBook::load(routines_path(), rules)) {}
+};
+
+PlannerOptions quick() {
+  PlannerOptions o;
+  o.max_nodes = 200000;
+  o.seed = 7;
+  return o;
+}
+
+TEST(PlanFreeKick, ChoosesALegalBranchAndExplainsIt) {
+  Env su("div-b");
+  FreeKickPlanner pl(su.book, su.opp, su.rules, quick());
+  FkState s = corner_state(su.rules.field);
+  Decision d = pl.decide(s, 0);
+  ASSERT_TRUE(d.valid);
+  EXPECT_EQ(pl.domain().contexts().size(), 15u);  // the 15 corner routines
+  EXPECT_EQ(su.book.routines[static_cast<std::size_t>(d.routine)].zone, Zone::kCorner);
+  ASSERT_GE(d.branch_names.size(), 3u);
+  EXPECT_EQ(d.branch_names[0], "Routine(" + d.routine_name + ")");
+  EXPECT_GT(d.rollouts, 100u);
+  EXPECT_FALSE(d.alternatives.empty());
+  EXPECT_EQ(d.alternatives[0].routine, d.routine_name);
+  EXPECT_DOUBLE_EQ(d.alternatives[0].value, d.value);
+  double sum = 0;
+  for (const auto& o : d.outcomes) sum += o.p;
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+  if (d.is_kick) EXPECT_LE(d.kick.speed, su.rules.max_ball_speed + 1e-9);
+}
+
+TEST(PlanFreeKick, SameSeedSameDecisionDifferentSeedStillLegal) {
+  Env su("div-b");
+  FkState s = corner_state(su.rules.field);
+  FreeKickPlanner a(su.book, su.opp, su.rules, quick()), b(su.book, su.opp, su.rules, quick());
+  Decision da = a.decide(s, 0), db = b.decide(s, 0);
+  EXPECT_EQ(da.branch_names, db.branch_names);
+  EXPECT_EQ(da.value, db.value);
+  EXPECT_EQ(da.rollouts, db.rollouts);
+  Decision da2 = a.decide(s, 0);  // re-planning the same state is repeatable too
+  EXPECT_EQ(da.branch_names, da2.branch_names);
+  EXPECT_EQ(da.value, da2.value);
+}
+
+TEST(PlanRules, BallSpeedCapMakesFastShotsIllegalOnlyUnderCurrentRules) {
+  FkState base;
+  for (const char* rs : {"div-a", "2017"}) {
+    Env su(rs);
+    FreeKickDomain dom(su.book, su.opp, su.rules);
+    FkState s = corner_state(su.rules.field);
+    s.ball = Vec2(su.rules.field.half_length() - 2.0, 0.3);  // central, close: shots are candidates
+    s.ours[1].pos = s.ball + Vec2(-0.1, 0);
+    dom.prepare(s, 0);
+    ASSERT_FALSE(dom.contexts().empty());
+    Action fast{kShoot, FreeKickDomain::pack(kShoot, 0, 1 * 4 + 1)};  // 8 m/s
+    Action legal{kShoot, FreeKickDomain::pack(kShoot, 0, 1 * 4 + 0)};  // 6.5 m/s
+    EXPECT_TRUE(dom.active(legal, s)) << rs;
+    if (std::string(rs) == "div-a") {
+      EXPECT_FALSE(dom.active(fast, s));
+      EXPECT_EQ(dom.why_inactive(fast, s), "ball-speed");
+      EXPECT_EQ(dom.reward({kKick, fast.param}, s), kNegInf);
+    } else {
+      EXPECT_TRUE(dom.active(fast, s)) << "8 m/s is legal in 2017";
+    }
+  }
+}
+
+TEST(PlanRules, NoChosenBranchBreaksTheSpeedCapEvenWhenFasterIsBetter) {
+  // Make fast shots look attractive: a strong goal reward, the keeper near a post. Under
+  // div-a the 8 m/s candidate is worth more in the raw race but must never be chosen.
+  Env su("div-a");
+  su.opp.rewards.pass = 0;
+  PlannerOptions o = quick();
+  o.search.shoot_speeds = {8.0, 6.5};  // the illegal one first: ties would pick it
+  FreeKickPlanner pl(su.book, su.opp, su.rules, o);
+  FkState s = corner_state(su.rules.field);
+  s.ball = Vec2(su.rules.field.half_length() - 2.0, 0.3);
+  s.ours[1].pos = s.ball + Vec2(-0.1, 0);
+  Decision d = pl.decide(s, 0);
+  ASSERT_TRUE(d.valid);
+  for (const Action& a : d.branch)
+    if (a.task == kShoot || a.task == kKickTo || a.task == kKick)
+      EXPECT_LE(pl.domain().kick_of(a, s).speed, 6.5 + 1e-9) << pl.domain().name(a, s);
+  // And the raw race does prefer the faster shot, so the rule is what decides.
+  Kick fast{s.ball, Vec2(su.rules.field.half_length(), -0.3), 8.0, false};
+  Kick slow{s.ball, Vec2(su.rules.field.half_length(), -0.3), 6.5, false};
+  EXPECT_GE(shot_race(s, fast, {}, su.rules.field).p_success, shot_race(s, slow, {}, su.rules.field).p_success);
+}
+
+TEST(PlanRules, PlaceKickerMayNotDribbleOrTouchTwice) {
+  Env su("div-b");
+  FreeKickDomain dom(su.book, su.opp, su.rules);
+  FkState s = corner_state(su.rules.field);
+  dom.prepare(s, 0);
+  Action dribble{kDribble, FreeKickDomain::pack(kDribble, 0, 1)};
+  EXPECT_EQ(dom.why_inactive(dribble, s), "double-touch");
+  // After the restart the place kicker holding the ball again with no pass in between.
+  FkState t = s;
+  t.in_play = true;
+  EXPECT_EQ(RuleChecker(su.rules).touch(t, 1), Violation::kDoubleTouch);
+  t.passes = 1;
+  EXPECT_EQ(RuleChecker(su.rules).touch(t, 1), Violation::kNone);
+  // A receiver may dribble, up to 1 m.
+  t.holder = 2;
+  EXPECT_EQ(dom.why_inactive(dribble, t), "");
+  t.dribbled = 0.8;
+  EXPECT_EQ(dom.why_inactive(dribble, t), "dribble-distance");
+}
+
+TEST(PlanRules, WaitingIsIllegalWhenTheDeadlineIsNear) {
+  Env su("div-a");  // 5 s to take the kick, 1.5 s margin
+  FreeKickDomain dom(su.book, su.opp, su.rules);
+  FkState s = corner_state(su.rules.field);
+  dom.prepare(s, 0);
+  Action pos{kPosition, FreeKickDomain::pack(kPosition, 0, 0)};
+  s.t = 0;
+  bool early = dom.active(pos, s);
+  s.t = 3.4;
+  EXPECT_EQ(dom.why_inactive(pos, s), "kick-deadline");
+  EXPECT_FALSE(dom.active(pos, s));
+  (void)early;
+  // A turn that would cross the deadline is an illegal primitive.
+  s.t = 3.49;
+  Action turn{kTurn, FreeKickDomain::pack(kPass, 0, 2 * 16)};
+  s.aim = 0;
+  EXPECT_EQ(dom.reward(turn, s), kNegInf);
+}
+
+TEST(PlanRules, ReceiversInTheDefenseAreaAreNeverPassedTo) {
+  Env su("div-b");
+  FreeKickDomain dom(su.book, su.opp, su.rules);
+  FkState s = corner_state(su.rules.field);
+  s.in_play = true;
+  s.passes = 1;
+  s.holder = 2;
+  s.ours[3].pos = Vec2(su.rules.field.half_length() - 0.3, 0.0);  // inside their area
+  dom.prepare(s, 0);
+  Action pass{kPass, FreeKickDomain::pack(kPass, 0, 3 * 16)};
+  EXPECT_EQ(dom.why_inactive(pass, s), "defense-area");
+}
+
+TEST(PlanOpponent, InitialActionForcesTheFirstAction) {
+  Env su("div-b");
+  su.opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"name": "parsian",
+      "initial_action": {"type": "pass", "role": "far-post"}})"), "test");
+  FreeKickPlanner pl(su.book, su.opp, su.rules, quick());
+  FkState s = corner_state(su.rules.field);
+  Decision d = pl.decide(s, 0);
+  ASSERT_TRUE(d.valid);
+  EXPECT_EQ(d.first.task, kPass);
+  EXPECT_NE(d.branch_names[1].find("Pass(far-post"), std::string::npos) << d.branch_names[1];
+  // A shot-only override.
+  su.opp.initial = {ActionType::kShoot, ""};
+  FreeKickPlanner p2(su.book, su.opp, su.rules, quick());
+  s.ball = Vec2(su.rules.field.half_length() - 2.0, 0.3);
+  s.ours[1].pos = s.ball + Vec2(-0.1, 0);
+  Decision d2 = p2.decide(s, 0);
+  ASSERT_TRUE(d2.valid);
+  EXPECT_EQ(d2.first.task, kShoot);
+}
+
+TEST(PlanOpponent, AllowDenyListsFilterRoutines) {
+  Env su("div-b");
+  su.opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"allow": ["corner-*far*", "zone:side"],
+      "deny": ["corner-far-post"]})"), "test");
+  FreeKickDomain dom(su.book, su.opp, su.rules);
+  dom.prepare(corner_state(su.rules.field), 0);
+  std::vector<std::string> names;
+  for (const auto& c : dom.contexts()) names.push_back(su.book.routines[static_cast<std::size_t>(c.routine)].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"corner-overload-far"}));
+  EXPECT_TRUE(glob_match("a*c", "abbbc"));
+  EXPECT_FALSE(glob_match("a*c", "abbb"));
+  try {
+    OpponentConfig::from_json(nlohmann::json::parse(R"({"initial_action": {"type": "fly"}})"), "opp.json");
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(e.message().find("opp.json: initial_action.type"), std::string::npos) << e.message();
+  }
+}
+
+TEST(PlanFreeKick, AnytimeBudgetGivesAValidDecision) {
+  Env su("div-b");
+  PlannerOptions o = quick();
+  o.max_nodes = 50;
+  FreeKickPlanner pl(su.book, su.opp, su.rules, o);
+  Decision d = pl.decide(corner_state(su.rules.field), 0);
+  EXPECT_TRUE(d.budget_exhausted);
+  ASSERT_TRUE(d.valid);
+  EXPECT_FALSE(d.routine_name.empty());
+}
+
+TEST(PlanFreeKick, InterceptionRiskChangesTheChoice) {
+  // The same forced pass with its lane open, then blocked: the planner's value drops.
+  Env su("div-b");
+  su.opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"allow": ["corner-near-post"],
+      "initial_action": {"type": "pass", "role": "near-post"}})"), "t");
+  FreeKickPlanner pl(su.book, su.opp, su.rules, quick());
+  FkState s = corner_state(su.rules.field);
+  s.n_theirs = 2;
+  s.theirs[0].pos = Vec2(su.rules.field.half_length() - 0.1, -0.2);  // keeper on the far side
+  s.theirs[1].pos = Vec2(-2.0, 0.0);                                  // far away
+  s.ours[2].pos = Vec2(su.rules.field.half_length() - 1.35, 0.8);     // the receiver is in its zone
+  Decision open = pl.decide(s, 0);
+  ASSERT_TRUE(open.valid);
+  ASSERT_EQ(open.first.task, kPass);
+  EXPECT_GT(open.outcomes[0].p, 0.5) << "received";
+  Vec2 target = pl.domain().kick_of(open.first, s).target;
+  s.theirs[1].pos = s.ball + (target - s.ball) * 0.5;  // now standing in the middle of the lane
+  Decision blocked = pl.decide(s, 0);
+  ASSERT_TRUE(blocked.valid);
+  EXPECT_LT(blocked.value, open.value - 100);
+  if (blocked.first.task == kPass) EXPECT_LT(blocked.outcomes[0].p, 0.2);
+}
+
+}  // namespace
