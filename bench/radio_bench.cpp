@@ -18,6 +18,7 @@
 
 #include "grSim_Packet.pb.h"
 #include "io/endpoint.hpp"
+#include "io/stream.hpp"
 #include "io/udp.hpp"
 #include "radio/codec.hpp"
 #include "radio/sender.hpp"
@@ -104,6 +105,60 @@ void BM_Radio_EncodeSendSerialPty11(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 11);
 }
 BENCHMARK(BM_Radio_EncodeSendSerialPty11);
+
+// The tool's own share of "command in -> frame out": parse one envelope (pb:0 JSON Lines,
+// pb:1 binary) with 11
+// robots, update the sender, build the cycle, frame it and write it to the pty. What the
+// end-to-end figure (radio_latency) adds on top is the kernel's pipe/pty wake-ups.
+void BM_Radio_CommandToPty11(benchmark::State& state) {
+  int master = -1, slave = -1;
+  termios tio{};
+  cfmakeraw(&tio);
+  if (openpty(&master, &slave, nullptr, &tio, nullptr) != 0) {
+    state.SkipWithError("openpty failed");
+    return;
+  }
+  std::string line = "{\"commands\":{\"team\":\"BLUE\",\"commands\":[";
+  for (int id = 0; id < 11; ++id)
+    line += std::string(id ? "," : "") + "{\"id\":" + std::to_string(id) +
+            ",\"vel_forward\":0.5,\"vel_left\":0.1,\"vel_angular\":0.2,\"kick\":\"KICK_FLAT\",\"kick_speed\":3.0}";
+  line += "]}}";
+  const bool binary = state.range(0) == 1;
+  std::string pb;
+  {
+    sslkit::Envelope e;
+    sslkit::envelope_from_json(line, e);
+    pb = e.SerializeAsString();
+  }
+  {
+    SerialTransport t(slave, "pty");
+    Sender sender{SenderConfig{}};
+    sslkit::Envelope env;
+    std::int64_t now = 0;
+    char b[4096];
+    for (auto _ : state) {
+      if (binary ? !env.ParseFromString(pb) : !sslkit::envelope_from_json(line, env)) {
+        state.SkipWithError("bad json");
+        break;
+      }
+      now += kPeriod;
+      sender.update(env.commands(), now);
+      t.send(*sender.poll(now));
+      state.PauseTiming();
+      std::size_t got = 0;
+      while (got < 4 * kSerialFrameMax) {
+        pollfd p{master, POLLIN, 0};
+        if (::poll(&p, 1, 100) <= 0) break;
+        const ssize_t r = ::read(master, b, sizeof b);
+        if (r <= 0) break;
+        got += static_cast<std::size_t>(r);
+      }
+      state.ResumeTiming();
+    }
+  }
+  ::close(master);
+}
+BENCHMARK(BM_Radio_CommandToPty11)->Arg(0)->Arg(1)->ArgName("pb");
 
 // UDP sink on loopback, drained by a thread.
 struct UdpSink {

@@ -5,7 +5,10 @@
 // just before the write() to the moment the pty master has read the radio packet carrying the
 // new value (robot 0's vx is unique per command).
 //
-//   build/bench/radio_latency [N=1000] [input rate Hz=100] [path to ssl-radio]
+//   build/bench/radio_latency [N=1000] [input rate Hz=100] [rt priority=0] [json|pb] [path to ssl-radio]
+//
+// With an rt priority > 0, ssl-radio runs with --realtime PRIO and this program switches itself
+// to SCHED_FIFO too (so the measuring side is not the one delayed).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -20,14 +23,18 @@
 #include <vector>
 
 #include "core/time.hpp"
+#include "io/stream.hpp"
 #include "radio/codec.hpp"
+#include "radio/realtime.hpp"
 
 using namespace sslkit::radio;
 
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 1000;
   const double rate = argc > 2 ? std::atof(argv[2]) : 100.0;
-  const std::string tool = argc > 3 ? argv[3] : std::string(SSLKIT_TOOLS_DIR) + "/ssl-radio";
+  const int rt = argc > 3 ? std::atoi(argv[3]) : 0;
+  const bool pb = argc > 4 && std::string(argv[4]) == "pb";
+  const std::string tool = argc > 5 ? argv[5] : std::string(SSLKIT_TOOLS_DIR) + "/ssl-radio";
   int master = -1, slave = -1;
   char name[128];
   termios tio{};
@@ -44,12 +51,21 @@ int main(int argc, char** argv) {
     close(in[0]);
     close(in[1]);
     const std::string out = std::string("serial:") + name;
-    execl(tool.c_str(), tool.c_str(), "--out", out.c_str(), "--rate", "60", "--timeout", "1000",
-          static_cast<char*>(nullptr));
+    const std::string prio = std::to_string(rt);
+    if (rt > 0)
+      execl(tool.c_str(), tool.c_str(), "--out", out.c_str(), "--rate", "60", "--timeout", "1000",
+            "--realtime", prio.c_str(), static_cast<char*>(nullptr));
+    else
+      execl(tool.c_str(), tool.c_str(), "--out", out.c_str(), "--rate", "60", "--timeout", "1000",
+            static_cast<char*>(nullptr));
     _exit(127);
   }
   close(in[0]);
   close(slave);
+  if (rt > 0) {
+    const std::string why = set_realtime_priority(rt);
+    if (!why.empty()) std::fprintf(stderr, "radio_latency: no real-time scheduling: %s\n", why.c_str());
+  }
 
   CobsReceiver rx;
   std::vector<double> lat;
@@ -66,6 +82,18 @@ int main(int argc, char** argv) {
       line += c;
     }
     line += "]}}\n";
+    if (pb) {  // the same envelope, length-delimited binary
+      sslkit::Envelope env;
+      if (!sslkit::envelope_from_json(line.substr(0, line.size() - 1), env)) return 1;
+      const std::string body = env.SerializeAsString();
+      line.clear();
+      std::size_t v = body.size();
+      do {
+        line += static_cast<char>((v & 0x7F) | (v > 0x7F ? 0x80 : 0));
+        v >>= 7;
+      } while (v);
+      line += body;
+    }
     // Drain repeats until the next send time.
     while (sslkit::monotonic_ns() < next) {
       pollfd p{master, POLLIN, 0};
@@ -107,7 +135,8 @@ int main(int argc, char** argv) {
   }
   std::sort(lat.begin(), lat.end());
   auto pct = [&](double p) { return lat[std::min(lat.size() - 1, static_cast<std::size_t>(p * static_cast<double>(lat.size())))]; };
-  std::printf("commands %d, frames matched %zu, missed %d, input rate %.0f Hz\n", n, lat.size(), missed, rate);
+  std::printf("commands %d, frames matched %zu, missed %d, input rate %.0f Hz, rt priority %d, %s\n", n,
+              lat.size(), missed, rate, rt, pb ? "pb" : "json");
   std::printf("latency [us]: min %.1f  p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", lat.front(), pct(0.5), pct(0.9),
               pct(0.99), lat.back());
   std::printf("bar p99 <= 1000 us: %s\n", pct(0.99) <= 1000.0 ? "met" : "NOT met");

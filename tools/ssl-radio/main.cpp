@@ -5,8 +5,10 @@
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "core/diag.hpp"
 #include "io/endpoint.hpp"
 #include "io/source.hpp"
+#include "radio/realtime.hpp"
 #include "radio/runner.hpp"
 #include "radio/transport.hpp"
 
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   std::string out, in = "-", team, format = "json";
   double rate = 60, timeout_ms = 100, chip_angle = 45, dribbler_rpm = 1000;
-  int stop_cycles = 3, status_port = 0;
+  int stop_cycles = 3, status_port = 0, realtime = 0;
   bool stats = false;
   app.add_option("--out", out,
                  "serial:DEVICE[?baud=N] | grsim://HOST:PORT | simctl://HOST:PORT | - | FILE")
@@ -48,6 +50,8 @@ int main(int argc, char** argv) {
   app.add_option("--status-port", status_port, "grsim: port grSim sends Robots_Status to; default 30011 blue / 30012 yellow")
       ->check(CLI::Range(1, 65535));
   app.add_option("--stop-cycles", stop_cycles, "stop cycles sent at the end")->capture_default_str()->check(CLI::Range(1, 100));
+  app.add_option("--realtime", realtime, "run the send loop with SCHED_FIFO at this priority (1..99)")
+      ->check(CLI::Range(1, 99));
   app.add_option("--format", format, "feedback stream format: json | pb")->capture_default_str();
 
   return tool.run([&] {
@@ -67,6 +71,10 @@ int main(int argc, char** argv) {
     to.dribbler_full_rpm = static_cast<float>(dribbler_rpm);
     to.status_port = status_port;
 
+    if (realtime > 0) {
+      const std::string why = sslkit::radio::set_realtime_priority(realtime);
+      if (!why.empty()) sslkit::warn("cannot switch to real-time scheduling: " + why, "--realtime");
+    }
     auto src = sslkit::MessageSource::open(in, {}, "--in");
     auto transport = sslkit::radio::open_transport(out, to);
     std::unique_ptr<sslkit::MessageSink> sink;  // opened at the first feedback
