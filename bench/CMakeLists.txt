@@ -13,7 +13,7 @@ sslkit_bench(bench_sim SOURCES sim_bench.cpp DEPS sslkit_sim sslkit_model)
 # pty with the real binary (radio_latency; not bench_*: it runs for ~10 s).
 sslkit_bench(bench_radio SOURCES radio_bench.cpp DEPS sslkit_radio sslkit_io util)
 add_executable(radio_latency radio_latency.cpp)
-target_link_libraries(radio_latency PRIVATE sslkit_radio util sslkit_warnings)
+target_link_libraries(radio_latency PRIVATE sslkit_radio sslkit_io util sslkit_warnings)
 target_compile_definitions(radio_latency PRIVATE SSLKIT_TOOLS_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(radio_latency ssl-radio)
 # lib/io: log record reading, envelope JSON / binary conversion, each with a baseline.
