@@ -222,7 +222,12 @@ class UdpSource : public MessageSource {
 class StreamSink : public MessageSink {
  public:
   StreamSink(const std::string& path, const SinkOptions& o)
-      : w_(path, o.format, EnvelopeWriterOptions{o.flush_each, o.out}) {}
+      : w_(path, format_for(path, o.format), EnvelopeWriterOptions{o.flush_each, o.out}) {}
+  static StreamFormat format_for(const std::string& path, std::optional<StreamFormat> given) {
+    if (given) return *given;
+    if (ends_with(path, ".pb") || ends_with(path, ".pb.gz")) return StreamFormat::kPb;
+    return StreamFormat::kJson;
+  }
   void write(const Envelope& env) override {
     w_.write(env);
     ++count_;

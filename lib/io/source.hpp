@@ -16,6 +16,7 @@
 //   out->write(env); out->commit();
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -92,7 +93,9 @@ inline constexpr int kAllEnded = -2;
 int poll_sources(const std::vector<MessageSource*>& sources, int timeout_ms);
 
 struct SinkOptions {
-  StreamFormat format = StreamFormat::kJson;  // for "-" and stream files
+  // For "-" and stream files. Unset: by the file name (.jsonl[.gz] -> json,
+  // .pb[.gz] -> pb), else json.
+  std::optional<StreamFormat> format;
   GzipOutputOptions out;                      // atomic files, gzip by name, refuse_inputs
   std::optional<bool> flush_each;             // default: on unless a regular file
 };

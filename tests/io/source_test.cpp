@@ -66,6 +66,25 @@ TEST(IoSource, LogSinkWritesLoggablePayloadsAndSkipsTheRest) {
   EXPECT_EQ(types, (std::vector<int>{4, 4, 3, 5, 2, 5}));
 }
 
+TEST(IoSource, SinkFormatFromNameUnlessGiven) {
+  test::TempDir dir;
+  auto envs = test::sample_envelopes();
+  for (const char* name : {"a.pb", "b.jsonl", "c.pb.gz", "d.out"}) {
+    auto sink = MessageSink::open(dir / name);
+    sink->write(envs[0]);
+    sink->commit();
+  }
+  auto forced = MessageSink::open(dir / "e.pb", SinkOptions{StreamFormat::kJson, {}, {}});
+  forced->write(envs[0]);
+  forced->commit();
+  auto kind_of = [&](const char* name) { return EnvelopeReader(dir / name).kind(); };
+  EXPECT_EQ(kind_of("a.pb"), StreamKind::kPb);
+  EXPECT_EQ(kind_of("b.jsonl"), StreamKind::kJson);
+  EXPECT_EQ(kind_of("c.pb.gz"), StreamKind::kPb);
+  EXPECT_EQ(kind_of("d.out"), StreamKind::kJson);
+  EXPECT_EQ(kind_of("e.pb"), StreamKind::kJson) << "an explicit --format wins over the name";
+}
+
 TEST(IoSource, RejectsEndpointsThatAreNotMessageStreams) {
   EXPECT_THROW(MessageSource::open("serial:/dev/ttyACM0"), UsageError);
   EXPECT_THROW(MessageSource::open("grsim://127.0.0.1:20011"), UsageError);
