@@ -105,7 +105,12 @@ void RefereeModel::update(const World& w) {
       return;
     case RefPhase::kStop:
       if (t - phase_t_ >= cfg_.stop_duration) {
-        if (cfg_.placement) {
+        if (cfg_.force_start) {
+          issue(Referee::FORCE_START, t);
+          phase_ = RefPhase::kRunning;
+          in_play_t_ = fk_t_ = t;
+          events_.clear();
+        } else if (cfg_.placement) {
           issue(placement_command(), t, free_kick_command());
           placement_t_ = t;
           phase_ = RefPhase::kPlacement;
@@ -148,6 +153,29 @@ void RefereeModel::update(const World& w) {
     case RefPhase::kFreeKick:
     case RefPhase::kRunning:
       break;
+  }
+  if (cfg_.force_start) {
+    // Free play: report goals and balls out, never end.
+    for (const WorldEvent& e : w.events()) {
+      if (e.type != EventType::kGoal && e.type != EventType::kBallOut) continue;
+      GameEvent g;
+      g.set_created_timestamp(unix_us(t));
+      const Team by = static_cast<Team>(proto_team(e.robot >= 0 ? e.team : cfg_.kicking_team));
+      if (e.type == EventType::kGoal) {
+        TeamColor defending = own_goal_side(TeamColor::kBlue) == e.side ? TeamColor::kBlue : TeamColor::kYellow;
+        g.set_type(GameEvent::GOAL);
+        g.mutable_goal()->set_by_team(static_cast<Team>(proto_team(opponent(defending))));
+        set_vec(g.mutable_goal()->mutable_location(), e.pos);
+        ++score_[static_cast<int>(opponent(defending))];
+      } else {
+        g.set_type(e.touch_line ? GameEvent::BALL_LEFT_FIELD_TOUCH_LINE : GameEvent::BALL_LEFT_FIELD_GOAL_LINE);
+        auto* o = e.touch_line ? g.mutable_ball_left_field_touch_line() : g.mutable_ball_left_field_goal_line();
+        o->set_by_team(by);
+        set_vec(o->mutable_location(), e.pos);
+      }
+      add_event(std::move(g));
+    }
+    return;
   }
 
   if (phase_ == RefPhase::kFreeKick &&

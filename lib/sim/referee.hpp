@@ -50,6 +50,9 @@ struct RefereeConfig {
   double stage_time = 300.0;         // [s] stage length (NORMAL_FIRST_HALF)
   double stage_elapsed = 60.0;       // [s] already elapsed when the episode starts
   std::string source_identifier = "sslkit-sim";
+  // Not a free kick: STOP, then FORCE_START and normal play that never ends by itself
+  // (scenario logs with free play). Game events (goals, ball out) are still reported.
+  bool force_start = false;
 };
 
 class RefereeModel {
