@@ -4,3 +4,7 @@ sslkit_tool(ssl-evaluate SOURCES ${EVALUATE_SOURCES} DEPS sslkit_core)
 if(TARGET sslkit_eval)
   target_link_libraries(ssl-evaluate PRIVATE sslkit_eval)
 endif()
+# generate / serve (issue 3) live in lib/sim; they write logs and sockets with lib/io.
+if(TARGET sslkit_sim)
+  target_link_libraries(ssl-evaluate PRIVATE sslkit_sim sslkit_io)
+endif()
