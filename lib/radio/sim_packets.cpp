@@ -2,7 +2,6 @@
 #include <cmath>
 
 #include "grSim_Packet.pb.h"
-#include "grSim_Robotstatus.pb.h"
 #include "radio/transport.hpp"
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
@@ -63,35 +62,12 @@ void make_robot_control(const Cycle& c, const TransportOptions& opts, ::RobotCon
   }
 }
 
-bool parse_grsim_status(const void* data, std::size_t n, bool yellow,
-                        std::vector<sslkit::RobotFeedback>& out) {
-  ::Robots_Status st;
-  if (n > static_cast<std::size_t>(INT32_MAX) || !st.ParseFromArray(data, static_cast<int>(n)))
-    return false;
-  for (const auto& r : st.robots_status()) {
-    if (r.robot_id() < 0) continue;
-    auto& fb = out.emplace_back();
-    fb.set_id(static_cast<std::uint32_t>(r.robot_id()));
-    fb.set_team(yellow ? ::YELLOW : ::BLUE);
-    fb.set_ball_in_barrier(r.infrared());
-  }
-  return true;
-}
-
-bool parse_robot_control_response(const void* data, std::size_t n, bool yellow,
-                                  std::vector<sslkit::RobotFeedback>& out,
-                                  std::vector<std::string>& errors) {
+bool simulator_errors(const void* data, std::size_t n, std::vector<std::string>& errors) {
   ::RobotControlResponse resp;
-  if (n > static_cast<std::size_t>(INT32_MAX) || !resp.ParseFromArray(data, static_cast<int>(n)))
+  if (n > static_cast<std::size_t>(INT32_MAX) || !resp.ParsePartialFromArray(data, static_cast<int>(n)))
     return false;
   for (const auto& e : resp.errors())
     errors.push_back(e.code() + (e.message().empty() ? "" : ": " + e.message()));
-  for (const auto& f : resp.feedback()) {
-    auto& fb = out.emplace_back();
-    fb.set_id(f.id());
-    fb.set_team(yellow ? ::YELLOW : ::BLUE);
-    if (f.has_dribbler_ball_contact()) fb.set_dribbler_ball_contact(f.dribbler_ball_contact());
-  }
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include "io/bytes.hpp"
 #include "io/endpoint.hpp"
 #include "io/serial.hpp"
+#include "io/source.hpp"
 #include "io/udp.hpp"
 #include "radio/transport.hpp"
 #include "ssl_simulation_robot_control.pb.h"
@@ -36,6 +37,8 @@ class ErrorLog {
   std::vector<std::pair<std::string, int>> seen_;
 };
 
+int team(const TransportOptions& o) { return o.yellow ? ::YELLOW : ::BLUE; }
+
 class GrsimTransport : public Transport {
  public:
   GrsimTransport(const Endpoint& ep, const TransportOptions& opts)
@@ -48,8 +51,13 @@ class GrsimTransport : public Transport {
   }
   int poll_fd() const override { return rx_.fd(); }
   void receive(std::vector<sslkit::RobotFeedback>& out) override {
-    while (rx_.receive(dgram_, 0))
-      if (!parse_grsim_status(dgram_.data(), dgram_.size(), opts_.yellow, out)) ++rx_errors_;
+    while (rx_.receive(dgram_, 0)) {
+      if (!decode_datagram(DatagramKind::kGrsimStatus, dgram_, env_, nullptr, team(opts_))) {
+        ++rx_errors_;
+        continue;
+      }
+      for (auto& f : *env_.mutable_feedback()->mutable_feedback()) out.push_back(std::move(f));
+    }
   }
   std::string describe() const override { return tx_.endpoint().text; }
 
@@ -69,6 +77,7 @@ class GrsimTransport : public Transport {
   UdpReceiver rx_;
   ::grSim_Packet packet_;
   std::string bytes_, dgram_;
+  sslkit::Envelope env_;
 };
 
 class SimctlTransport : public Transport {
@@ -89,10 +98,14 @@ class SimctlTransport : public Transport {
       const ssize_t n = ::recv(tx_.fd(), dgram_.data(), dgram_.size(), MSG_DONTWAIT);
       if (n < 0 && errno == EINTR) continue;
       if (n < 0) return;  // EAGAIN, or ECONNREFUSED from an ICMP: no simulator (yet)
-      errors_.clear();
-      if (!parse_robot_control_response(dgram_.data(), static_cast<std::size_t>(n), opts_.yellow, out,
-                                        errors_))
+      const std::string_view bytes(dgram_.data(), static_cast<std::size_t>(n));
+      if (!decode_datagram(DatagramKind::kSimFeedback, bytes, env_, nullptr, team(opts_))) {
         ++rx_errors_;
+        continue;
+      }
+      for (auto& f : *env_.mutable_feedback()->mutable_feedback()) out.push_back(std::move(f));
+      errors_.clear();
+      simulator_errors(bytes.data(), bytes.size(), errors_);
       for (const auto& e : errors_) log_.add(describe(), e);
     }
   }
@@ -105,6 +118,7 @@ class SimctlTransport : public Transport {
   std::string bytes_, dgram_;
   std::vector<std::string> errors_;
   ErrorLog log_;
+  sslkit::Envelope env_;
 };
 
 }  // namespace

@@ -122,12 +122,8 @@ void make_grsim_packet(const Cycle& c, const TransportOptions& opts, double time
 // RobotControl for one cycle: local_velocity, kick_speed with kick_angle (0 flat, chip angle for
 // chips), dribbler_speed in rpm.
 void make_robot_control(const Cycle& c, const TransportOptions& opts, ::RobotControl& out);
-// Parses grSim's Robots_Status / the simulator's RobotControlResponse datagrams into feedback.
-// Returns false for a datagram that does not parse. Simulator errors are appended to errors.
-bool parse_grsim_status(const void* data, std::size_t n, bool yellow,
-                        std::vector<sslkit::RobotFeedback>& out);
-bool parse_robot_control_response(const void* data, std::size_t n, bool yellow,
-                                  std::vector<sslkit::RobotFeedback>& out,
-                                  std::vector<std::string>& errors);
+// The SimulatorError entries of a RobotControlResponse datagram as "CODE: message" (the
+// feedback itself is decoded by lib/io's decode_datagram). False if it does not parse.
+bool simulator_errors(const void* data, std::size_t n, std::vector<std::string>& errors);
 
 }  // namespace sslkit::radio

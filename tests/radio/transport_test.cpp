@@ -12,7 +12,6 @@
 #include <unistd.h>
 
 #include "grSim_Packet.pb.h"
-#include "grSim_Robotstatus.pb.h"
 #include "io/bytes.hpp"
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
@@ -243,41 +242,22 @@ TEST(RadioSim, RobotControlUsesLocalVelocityDegreesAndRpm) {
   EXPECT_FLOAT_EQ(r1.kick_angle(), 0.0f);
 }
 
-TEST(RadioSim, FeedbackDatagramsParseAndGarbageIsRejected) {
-  ::Robots_Status st;
-  auto* r = st.add_robots_status();
-  r->set_robot_id(3);
-  r->set_infrared(true);
-  r->set_flat_kick(false);
-  r->set_chip_kick(false);
-  std::string bytes = st.SerializeAsString();
-  std::vector<sslkit::RobotFeedback> out;
-  ASSERT_TRUE(parse_grsim_status(bytes.data(), bytes.size(), false, out));
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].id(), 3u);
-  EXPECT_EQ(out[0].team(), ::BLUE);
-  EXPECT_TRUE(out[0].ball_in_barrier());
-  const char junk[] = "\xff\xff\xff\xff garbage";
-  EXPECT_FALSE(parse_grsim_status(junk, sizeof junk, false, out));
-
+TEST(RadioSim, SimulatorErrorsAreCollected) {
   ::RobotControlResponse resp;
   auto* f = resp.add_feedback();
   f->set_id(8);
-  f->set_dribbler_ball_contact(true);
   auto* e = resp.add_errors();
   e->set_code("UNSUPPORTED");
   e->set_message("no wheels");
-  bytes = resp.SerializeAsString();
-  out.clear();
+  resp.add_errors()->set_code("BARE");
+  const std::string bytes = resp.SerializeAsString();
   std::vector<std::string> errors;
-  ASSERT_TRUE(parse_robot_control_response(bytes.data(), bytes.size(), true, out, errors));
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].id(), 8u);
-  EXPECT_EQ(out[0].team(), ::YELLOW);
-  EXPECT_TRUE(out[0].dribbler_ball_contact());
-  ASSERT_EQ(errors.size(), 1u);
+  ASSERT_TRUE(simulator_errors(bytes.data(), bytes.size(), errors));
+  ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0], "UNSUPPORTED: no wheels");
-  EXPECT_FALSE(parse_robot_control_response(junk, sizeof junk, true, out, errors));
+  EXPECT_EQ(errors[1], "BARE");
+  const char junk[] = "\xff\xff\xff\xff garbage";
+  EXPECT_FALSE(simulator_errors(junk, sizeof junk, errors));
 }
 
 }  // namespace
