@@ -31,7 +31,7 @@ constexpr std::uint32_t RCC_CR_HSEON = 1u << 16, RCC_CR_HSERDY = 1u << 17;
 constexpr std::uint32_t RCC_CR_PLLON = 1u << 24, RCC_CR_PLLRDY = 1u << 25;
 // AHB1ENR: GPIOA..E = bits 0..4. APB1ENR: TIM2..5 bits 0..3, TIM12 bit 6, SPI2 bit 14,
 // USART2 bit 17, USART3 bit 18, PWR bit 28. APB2ENR: TIM1 bit 0, TIM8 bit 1, USART1 bit 4,
-// ADC1 bit 8, SPI1 bit 12, TIM9 bit 16.
+// ADC1 bit 8, ADC2 bit 9, SPI1 bit 12, TIM9 bit 16.
 constexpr std::uint32_t FLASH_ACR = 0x40023C00;
 constexpr std::uint32_t PWR_CR = 0x40007000, PWR_CR_VOS = 1u << 14;
 constexpr std::uint32_t IWDG_KR = 0x40003000, IWDG_PR = 0x40003004, IWDG_RLR = 0x40003008;
@@ -84,7 +84,7 @@ constexpr std::uint32_t TIM_EGR_UG = 1u << 0, TIM_BDTR_MOE = 1u << 15;
 constexpr std::uint32_t OC_PWM1 = 6u << 4, OC_PWM2 = 7u << 4, OC_PE = 1u << 3;
 
 // --- ADC (RM0090 13.13) -------------------------------------------------------------
-constexpr std::uint32_t ADC1 = 0x40012000, ADC_CCR = 0x40012304;
+constexpr std::uint32_t ADC1 = 0x40012000, ADC2 = 0x40012100, ADC_CCR = 0x40012304;
 constexpr std::uint32_t ADC_SR = 0x00, ADC_CR2 = 0x08, ADC_SMPR1 = 0x0C, ADC_SQR1 = 0x2C,
                         ADC_SQR3 = 0x34, ADC_DR = 0x4C;
 constexpr std::uint32_t ADC_SR_EOC = 1u << 1, ADC_CR2_ADON = 1u << 0, ADC_CR2_SWSTART = 1u << 30;

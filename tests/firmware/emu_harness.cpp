@@ -44,10 +44,11 @@ namespace {
 
 namespace radio = sslkit::radio;
 using Clock = std::chrono::steady_clock;
-
 int g_pass = 0, g_fail = 0;
+const Clock::time_point g_start = Clock::now();
 void check(bool ok, const std::string& what) {
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  const double t = std::chrono::duration<double>(Clock::now() - g_start).count();
+  std::printf("%s: [%5.2f s] %s\n", ok ? "ok  " : "FAIL", t, what.c_str());
   (ok ? g_pass : g_fail)++;
 }
 
@@ -491,10 +492,13 @@ int main(int argc, char** argv) {
   const long mean_ns = last_number_after(bench_line, "mean=");
   const long worst_ns = last_number_after(bench_line, "worst=");
   // Emulated ns = executed instructions (icount shift=0). Budget: 10 % of
-  // 168000 cycles; bounding every instruction at <= 4 cycles still fits.
-  check(worst_ns > 0 && worst_ns * 4 <= 16800,
+  // 168000 cycles. Bound per instruction: 8 cycles (2-cycle load/store plus 5
+  // flash wait states on a fetch that misses the ART cache, plus pipeline
+  // refill), and at most 9 VDIV/VSQRT at 14 cycles (counted in the image).
+  check(worst_ns > 0 && worst_ns * 8 + 9 * 14 <= 16800,
         "one control step: mean " + std::to_string(mean_ns) + ", worst " + std::to_string(worst_ns) +
-            " instructions; x4 cycles/instruction <= 16800 cycles (10 % of 1 ms at 168 MHz)");
+            " instructions; bound " + std::to_string(worst_ns * 8 + 9 * 14) +
+            " cycles <= 16800 (10 % of 1 ms at 168 MHz)");
 
   // 3. Corrupt, garbage, other robot: no reply, counted, and the link resyncs.
   L.wait_frames(L.frames.size() + 1, 3000);  // the reply to seq 200

@@ -27,8 +27,8 @@ constexpr Pin kChargerEnable = {GPIOE, 0};
 constexpr Pin kDischarge = {GPIOE, 1};
 constexpr Pin kKickFlat = {GPIOE, 5};
 constexpr Pin kKickChip = {GPIOE, 6};
-// Analogue: battery on PC0 (ADC123_IN10, divider 11:1), capacitor on PC1
-// (ADC123_IN11, divider 101:1). VREF = 3.3 V, 12 bit.
+// Analogue: battery on PC0 (ADC123_IN10, divider 11:1, read by ADC2), capacitor
+// on PC1 (ADC123_IN11, divider 101:1, ADC1). VREF = 3.3 V, 12 bit.
 constexpr unsigned kAdcBattery = 10, kAdcCapacitor = 11;
 constexpr float kBatteryScale = 3.3f / 4095.0f * 11.0f;
 constexpr float kCapacitorScale = 3.3f / 4095.0f * 101.0f;

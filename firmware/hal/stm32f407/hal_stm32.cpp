@@ -67,7 +67,7 @@ bool Stm32Hal::init() {
 
   at(RCC_AHB1ENR) |= 0x1Fu;                                         // GPIOA..E
   at(RCC_APB1ENR) |= (0xFu << 0) | (1u << 6) | (1u << 14) | (1u << 18);  // TIM2-5, TIM12, SPI2, USART3
-  at(RCC_APB2ENR) |= (1u << 0) | (1u << 1) | (1u << 4) | (1u << 8) | (1u << 16);  // TIM1, TIM8, USART1, ADC1, TIM9
+  at(RCC_APB2ENR) |= (1u << 0) | (1u << 1) | (1u << 4) | (1u << 8) | (1u << 9) | (1u << 16);  // TIM1, TIM8, USART1, ADC1/2, TIM9
 
   // SysTick 1 kHz from the CPU clock; DWT cycle counter for `bench`.
   at(SYST_RVR) = sysclk / 1000 - 1;
@@ -145,13 +145,19 @@ bool Stm32Hal::init() {
   at(TIM9 + TIM_CCR2) = 1;
   at(TIM9 + TIM_CCER) = 0;
 
-  // ADC1: 12 bit, single conversion, 84-cycle sampling on both channels, PCLK2/4.
+  // ADC1 = capacitor (read every control step without waiting: each read takes
+  // the finished conversion and starts the next), ADC2 = battery (100 Hz, short
+  // bounded wait). 12 bit, 84-cycle sampling, ADC clock PCLK2/4 = 21 MHz.
   pin_mode(GPIOC, 0, PinMode::Analog);
   pin_mode(GPIOC, 1, PinMode::Analog);
   at(ADC_CCR) = 1u << 16;
-  at(ADC1 + ADC_SMPR1) = (4u << 0) | (4u << 3);  // channels 10, 11
-  at(ADC1 + ADC_SQR1) = 0;                       // one conversion
-  at(ADC1 + ADC_CR2) = ADC_CR2_ADON;
+  for (std::uint32_t adc : {ADC1, ADC2}) {
+    at(adc + ADC_SMPR1) = (4u << 0) | (4u << 3);  // channels 10, 11
+    at(adc + ADC_SQR1) = 0;                       // one conversion
+    at(adc + ADC_CR2) = ADC_CR2_ADON;
+  }
+  at(ADC1 + ADC_SQR3) = board::kAdcCapacitor;
+  at(ADC1 + ADC_CR2) |= ADC_CR2_SWSTART;
 
   // Inputs: IR barrier, mode switch (pull-ups, closed = low).
   pin_mode(board::kIrBarrier.port, board::kIrBarrier.pin, PinMode::Input);
@@ -252,15 +258,21 @@ void Stm32Hal::fire(KickMode mode, std::uint16_t pulse_us) {
 }
 
 std::uint16_t Stm32Hal::adc_read(unsigned channel) {
-  at(ADC1 + ADC_SQR3) = channel;
-  at(ADC1 + ADC_CR2) |= ADC_CR2_SWSTART;
+  at(ADC2 + ADC_SQR3) = channel;
+  at(ADC2 + ADC_CR2) |= ADC_CR2_SWSTART;
   // ~100 ADC cycles at 21 MHz = 5 us; bounded so a dead ADC reads 0 instead of hanging.
-  wait_bits(ADC1 + ADC_SR, ADC_SR_EOC, ADC_SR_EOC, 5000);
-  return static_cast<std::uint16_t>(at(ADC1 + ADC_DR) & 0xFFFu);
+  wait_bits(ADC2 + ADC_SR, ADC_SR_EOC, ADC_SR_EOC, 5000);
+  return static_cast<std::uint16_t>(at(ADC2 + ADC_DR) & 0xFFFu);
 }
 
 float Stm32Hal::battery_volts() { return static_cast<float>(adc_read(board::kAdcBattery)) * board::kBatteryScale; }
-float Stm32Hal::capacitor_volts() { return static_cast<float>(adc_read(board::kAdcCapacitor)) * board::kCapacitorScale; }
+
+float Stm32Hal::capacitor_volts() {
+  // The conversion started one control step (1 ms) ago finished after 5 us.
+  if (at(ADC1 + ADC_SR) & ADC_SR_EOC) cap_raw_ = static_cast<std::uint16_t>(at(ADC1 + ADC_DR) & 0xFFFu);
+  at(ADC1 + ADC_CR2) |= ADC_CR2_SWSTART;
+  return static_cast<float>(cap_raw_) * board::kCapacitorScale;
+}
 bool Stm32Hal::ir_barrier_raw() { return pin_read(board::kIrBarrier.port, board::kIrBarrier.pin); }
 
 std::uint8_t Stm32Hal::mode_switch() {

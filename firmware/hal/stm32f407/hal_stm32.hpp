@@ -50,6 +50,7 @@ class Stm32Hal final : public Hal {
   bool clock_ok_ = false;
   std::uint32_t pwm_period_ = 0;
   std::uint16_t beep_hz_ = 0;
+  std::uint16_t cap_raw_ = 0;
   Ring<128> con_rx_;       // USART1 and USART3 both feed the console
   Ring<512> usart1_tx_;
   Ring<512> usart3_tx_;
