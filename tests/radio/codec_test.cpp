@@ -381,6 +381,32 @@ TEST(RadioCobs, ReceiverResyncsAfterGarbage) {
   EXPECT_EQ(other, 1);          // the 1-byte frame is valid COBS but no radio frame
 }
 
+// Property: whatever garbage (zeros included) lies between frames, every frame sent with
+// serial_frame() is received intact, because each one starts with its own delimiter.
+TEST(RadioCobs, RandomGarbageBetweenFramesNeverCostsAFrame) {
+  Rng rng(99);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<std::uint8_t> stream;
+    const int frames = 1 + static_cast<int>(rng.below(20));
+    for (int k = 0; k < frames; ++k) {
+      const std::size_t g = rng.below(80);
+      for (std::size_t i = 0; i < g; ++i)
+        stream.push_back(rng.chance(0.2) ? 0 : static_cast<std::uint8_t>(rng.below(256)));
+      const auto f = framed_command(static_cast<std::uint8_t>(k));
+      stream.insert(stream.end(), f.begin(), f.end());
+    }
+    CobsReceiver rx;
+    std::vector<int> seqs;
+    for (std::uint8_t byte : stream) {
+      if (rx.push(byte) != CobsReceiver::Event::Frame) continue;
+      CommandFrame f;
+      if (decode_command(rx.data(), rx.size(), f) == Status::Ok) seqs.push_back(f.seq);
+    }
+    ASSERT_EQ(static_cast<int>(seqs.size()), frames) << "trial " << trial;
+    for (int k = 0; k < frames; ++k) ASSERT_EQ(seqs[static_cast<std::size_t>(k)], k);
+  }
+}
+
 // Seeded random mutation fuzzing of both decoders and the serial receiver: no crash, no
 // out-of-bounds access (run under ASan/UBSan in the sanitizer build), and anything accepted
 // re-encodes to the very same bytes (the decoder accepts only canonical frames).
