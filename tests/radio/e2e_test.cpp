@@ -200,7 +200,7 @@ bool has_flag(const CommandFrame& f, std::uint8_t flag) {
 
 TEST(RadioE2E, SerialOverPtyCommandsFeedbackTimeoutAndStopOnEof) {
   BaseStation base;
-  Radio radio({"--out", "serial:" + base.device(), "--rate", "100", "--timeout", "100"});
+  Radio radio({"--out", "serial:" + base.device(), "--rate", "100", "--timeout", "100", "--stats"});
   radio.send_line(command_json(5, 1.25f));
   // The command arrives with the radio scaling.
   auto frames = base.read_until([](const CommandFrame& f) { return f.count == 1 && f.robots[0].vx == 1250; });
@@ -261,6 +261,22 @@ TEST(RadioE2E, SerialOverPtyCommandsFeedbackTimeoutAndStopOnEof) {
   EXPECT_EQ(frames.back().robots[0].vx, 0);
   EXPECT_FALSE(frames.back().robots[0].charge);
   EXPECT_EQ(radio.wait(), 0) << radio.err();
+  // --stats: the final table has robot 5 with one feedback and a measured latency.
+  const std::string& err = radio.err();
+  const std::size_t table = err.rfind("robot  sent");
+  ASSERT_NE(table, std::string::npos) << err;
+  const std::size_t row = err.find("\n    5 ", table);
+  ASSERT_NE(row, std::string::npos) << err;
+  const std::string line = err.substr(row + 1, err.find('\n', row + 1) - row - 1);
+  unsigned id = 0, sent = 0, nfb = 0, stale = 0;
+  double txs = 0, fbs = 0, drop = 0, p50 = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "%u %u %lf %u %lf %lf %u %lf", &id, &sent, &txs, &nfb, &fbs, &drop, &stale, &p50), 8)
+      << line;
+  EXPECT_GT(sent, 10u);
+  EXPECT_EQ(nfb, 1u);
+  EXPECT_GT(drop, 80.0);  // one answer for many cycles
+  EXPECT_GT(stale, 0u);
+  EXPECT_GT(p50, 0.0);
 }
 
 TEST(RadioE2E, SigtermSendsStopFramesBeforeExiting) {
