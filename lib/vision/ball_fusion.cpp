@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace sslkit::vision {
 
@@ -91,6 +93,7 @@ void BallFusion::start_kick(const KickEvent& e) {
   Kick k;
   k.info.event = e;
   k.info.t_start = e.t_kick;
+  k.t0 = e.t_kick;
   k.info.pos = e.pos;
   k.info.vel = Vec3(e.vel.x(), e.vel.y(), 0);
   const FlatBall f = FlatBall::kicked(e.pos, e.vel, model_);
@@ -112,18 +115,41 @@ void BallFusion::end_kick() { kick_.reset(); }
 void BallFusion::refit_kick() {
   Kick& k = *kick_;
   KickInfo& info = k.info;
-  const double t0 = info.event.t_kick;
   const int n = static_cast<int>(k.samples.size());
   if (n >= 2 && n <= p_.flat.max_samples) {
-    const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
-    const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
-    FlatKickFit f = fit_flat_kick(k.samples, t0, p0, v0, model_, p_.flat);
-    if (f.ok) k.flat = f;
+    // The kick time is refined with the fit: the fitted start point must be the
+    // kick position; a shift along the path is a time offset (speed x dt).
+    for (int it = 0; it < (n <= 6 ? 3 : 1); ++it) {
+      const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
+      const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
+      FlatKickFit f = fit_flat_kick(k.samples, k.t0, p0, v0, model_, p_.flat);
+      if (!f.ok) break;
+      k.flat = f;
+      const double sp = f.v0.norm();
+      if (sp < 0.3) break;
+      const double shift = (f.p0 - info.event.pos).dot(f.v0 / sp);
+      const double t_new = std::clamp(k.t0 - shift / sp, info.event.t_kick - p_.kick_time_adjust,
+                                      info.event.t_kick + p_.kick_time_adjust);
+      if (std::abs(t_new - k.t0) < 1e-4) break;
+      k.t0 = t_new;
+    }
   }
   if (!k.chip_final && n >= p_.chip_min_samples && cams_.count() > 0) {
-    ChipFit c = fit_chip(k.samples, t0, cams_, model_, p_.chip);
-    const bool is_chip = c.ok && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && k.flat.ok &&
-                         c.rms < p_.chip_ratio * k.flat.rms && k.flat.rms > p_.chip_rms_floor;
+    ChipFit c = fit_chip(k.samples, k.t0, cams_, model_, p_.chip);
+    // Nested-model F test: does the extra height parameter explain significantly
+    // more than noise? (Flat: 4 parameters, chip: 5; 2 coordinates per sample.)
+    double F = 0;
+    const bool comparable = c.ok && k.flat.ok && c.n == k.flat.n && c.n * 2 > 5;
+    if (comparable) {
+      const double ss_c = c.rms * c.rms * c.n, ss_f = k.flat.rms * k.flat.rms * k.flat.n;
+      F = (ss_f - ss_c) / std::max(ss_c / (2 * c.n - 5), 1e-12);
+    }
+    // When the two fits did not use the same samples, the last decision stands.
+    const bool is_chip = comparable ? c.ok && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && F > p_.chip_f
+                                    : info.chip && c.ok && c.rms < p_.chip_max_rms;
+    if (std::getenv("SSLKIT_VISION_DEBUG"))
+      std::fprintf(stderr, "chip? n=%d ok=%d apex=%.3f chip_rms=%.4f flat_rms=%.4f F=%.1f\n", n, c.ok, c.apex(),
+                   c.rms, k.flat.rms, F);
     if (is_chip) {
       k.chip = c;
       if (!info.chip) ++s_.chips;
@@ -135,7 +161,7 @@ void BallFusion::refit_kick() {
     if (info.chip) {
       // After the first touchdown the hop model takes over; the fit is frozen.
       if (t_last > k.chip.t0 + 2 * k.chip.v0.z() / model_.gravity) k.chip_final = true;
-    } else if (t_last - t0 > 0.4) {
+    } else if (t_last - k.t0 > 0.4) {
       k.chip_final = true;  // a flat kick: long past any plausible first hop
     }
   }

@@ -42,11 +42,11 @@ struct BallFusionParams {
   double ball_radius = 0.0215;     // [m]
   int chip_min_samples = 6;        // samples after the kick before chip vs flat is decided [1]
   double chip_min_apex = 0.1;      // a chip fit lower than this is a flat kick [m]
-  double chip_ratio = 0.5;         // chip rms must be below this fraction of the flat rms [1]
-  double chip_rms_floor = 0.004;   // ... and the flat rms above this (noise level) [m]
+  double chip_f = 20.0;            // F statistic (chip vs flat fit) above which it is a chip [1]
   double chip_max_rms = 0.05;      // a chip fit worse than this is no chip [m]
   double kick_max_rms = 0.08;      // a kick fit worse than this ends the kick (touched, redirected) [m]
   double kick_max_age = 4.0;       // a kick is followed at most this long [s]
+  double kick_time_adjust = 0.02;  // the fit may move the detector's kick time by this much [s]
   int max_balls = 4;               // balls published at most (primary first) [1]
   double duplicate_dist = 0.15;    // two hypotheses closer than this are one ball [m]
 };
@@ -113,6 +113,7 @@ class BallFusion {
     ChipFit chip;
     bool chip_final = false;
     int off_count = 0;  // consecutive detections far from the fit
+    double t0 = 0;      // current kick-time estimate [s]
   };
   CameraBallTracker& camera(std::uint32_t id);
   std::optional<Vec2> expected(double t, std::uint32_t camera) const;

@@ -17,34 +17,52 @@ void KickDetector::reset() {
   for (auto& c : cams_) c.n = 0, c.cand.active = false;
 }
 
-KickEvent KickDetector::make_event(const Camera& c, const Sample& now, std::uint32_t cam) const {
+KickEvent KickDetector::make_event(const Camera& c, const Sample& prev, const Sample& now, std::uint32_t cam,
+                                   bool pair_has_kick) const {
   const Candidate& k = c.cand;
   KickEvent e;
   e.t_detect = now.t;
   e.team = k.team;
   e.robot_id = k.id;
   e.camera = cam;
-  // Post-kick line through the candidate's second sample and `now`.
-  const Sample& a = k.after;
-  Vec2 v = now.t > a.t + 1e-4 ? Vec2((now.pos - a.pos) / (now.t - a.t))
-                              : Vec2((a.pos - k.before.pos) / std::max(a.t - k.before.t, 1e-4));
-  const double speed = v.norm();
-  const Vec2 dir = speed > 1e-6 ? Vec2(v / speed) : unit(k.robot_heading);
-  // Intersect the line with the kicker's front: the ball left the robot there.
-  Vec2 kick_pos = k.before.pos;
+  Vec2 v = (now.pos - prev.pos) / std::max(now.t - prev.t, 1e-4);
+  double speed = v.norm();
+  // Direction over the longest baseline (from the resting ball): less noise.
+  const Vec2 base = now.pos - k.before.pos;
+  const Vec2 dir = base.norm() > 1e-6 ? Vec2(base.normalized()) : speed > 1e-6 ? Vec2(v / speed) : unit(k.robot_heading);
+  v = speed * dir;
+  // Kick position: the last resting detection projected onto the post-kick line;
+  // the intersection with the kicker's front line refines it when they agree.
+  Vec2 kick_pos = now.pos - (now.pos - k.before.pos).dot(dir) * dir;
   if (k.has_heading) {
     const Vec2 h = unit(k.robot_heading);
     const Vec2 front = k.robot_pos + p_.front_offset * h;
     const double dh = dir.dot(h);
     if (dh > 0.3) {
-      const double s = (a.pos - front).dot(h) / dh;  // distance back from `a` along the line
-      if (s >= 0 && s < 0.3) kick_pos = a.pos - s * dir;
+      const Vec2 f = now.pos - ((now.pos - front).dot(h) / dh) * dir;
+      if ((f - kick_pos).norm() < p_.front_agree) kick_pos = f;
     }
   }
-  double t_kick = a.t;
-  if (speed > 1e-3) t_kick = a.t - (a.pos - kick_pos).norm() / speed;
-  // The kick happened between the last sample at the robot and the first one away.
-  t_kick = std::clamp(t_kick, k.before.t, a.t);
+  double t_kick;
+  if (!pair_has_kick && speed > 1e-3) {
+    // If the pair before `prev` should have moved (kick earlier than prev) but
+    // did not, the newest pair itself spans the kick.
+    const double tk = now.t - (now.pos - kick_pos).norm() / speed;
+    const double expect = speed * (prev.t - tk);
+    const double moved = (prev.pos - k.before.pos).dot(dir);
+    if (tk < prev.t - 1e-4 && moved < 0.5 * expect) pair_has_kick = true;
+  }
+  if (pair_has_kick) {
+    // The pair spans the kick: the time is only known to lie inside it; the
+    // model fit refines it (ball_fusion).
+    t_kick = 0.5 * (prev.t + now.t);
+    speed = (now.pos - kick_pos).norm() / std::max(now.t - t_kick, 1e-4);
+    v = speed * dir;
+  } else {
+    t_kick = speed > 1e-3 ? now.t - (now.pos - kick_pos).norm() / speed : prev.t;
+  }
+  // The kick happened after the last sample at the robot, at most a few frames back.
+  t_kick = std::clamp(t_kick, now.t - p_.max_backtrack, now.t);
   e.t_kick = t_kick;
   e.pos = kick_pos;
   e.vel = v;
@@ -71,11 +89,16 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
       const Vec2 vr = v - k.robot_vel;
       const Vec2 vk = (k.after.pos - k.before.pos) / std::max(k.after.t - k.before.t, 1e-4) - k.robot_vel;
       const double ang = std::abs(wrap_angle(angle_of(vr) - angle_of(vk)));
-      const Vec2 rp = k.robot_pos + k.robot_vel * (now.t - k.before.t);
-      const bool away = (now.pos - rp).norm() > (k.after.pos - rp).norm();
-      if (vr.norm() > p_.confirm_speed && v.norm() < p_.max_speed && ang < p_.max_angle && away) {
+      const Vec2 rp = k.robot_pos + k.robot_vel * (now.t - k.robot_t);
+      const Vec2 rpa = k.robot_pos + k.robot_vel * (k.after.t - k.robot_t);
+      const bool away = (now.pos - rp).norm() > (k.after.pos - rpa).norm();
+      const Vec2 d0 = k.before.pos - (k.robot_pos + k.robot_vel * (k.before.t - k.robot_t));
+      const Vec2 kd = vk.norm() > 1e-6 ? Vec2(vk.normalized()) : Vec2::UnitX();
+      const double travel = (now.pos - rp).dot(kd) - d0.dot(kd);
+      if (vr.norm() > p_.confirm_speed && v.norm() < p_.max_speed && ang < p_.max_angle && away &&
+          travel > p_.min_travel) {
         if (now.t - last_kick_ >= p_.min_interval) {
-          result = make_event(c, now, cam_id);
+          result = make_event(c, prev, now, cam_id, false);
           last_kick_ = result->t_kick;
           ++s_.kicks;
         }
@@ -96,7 +119,8 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
         const FusedRobot& r = robots[best];
         const Vec2 rp = r.state.pos + r.state.vel * (prev.t - r.state.t);
         const Vec2 vr = v - r.state.vel;
-        const Vec2 out = now.pos - rp;
+        const Vec2 rpn = rp + r.state.vel * (now.t - prev.t);
+        const Vec2 out = now.pos - rpn;
         const double sp = vr.norm();
         const bool radial = out.norm() > 1e-6 && vr.dot(out.normalized()) > p_.min_radial * sp;
         if (sp > p_.fire_speed && v.norm() < p_.max_speed && radial) {
@@ -106,13 +130,29 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
           k.team = r.team;
           k.id = r.id;
           k.robot_pos = rp;
+          k.robot_t = prev.t;
           k.robot_vel = r.state.vel;
           k.robot_heading = r.state.orientation + r.state.omega * (prev.t - r.state.t);
           k.has_heading = r.state.has_orientation;
           k.before = prev;
           k.after = now;
-          if (sp > p_.instant_speed) {
-            result = make_event(c, now, cam_id);
+          // Two pairs already leaving the robot (the first one partly before the
+          // kick) confirm each other: no need to wait for a third detection.
+          bool two_pairs = false;
+          if (c.n >= 2) {
+            const Sample& pp = c.hist[c.n - 2];
+            if (prev.t - pp.t <= p_.max_gap) {
+              const Vec2 rpp = r.state.pos + r.state.vel * (pp.t - r.state.t);
+              const Vec2 va = (prev.pos - pp.pos) / (prev.t - pp.t) - r.state.vel;
+              const Vec2 dir = vr / sp;
+              const double travel = (now.pos - rpn).dot(dir) - (pp.pos - rpp).dot(dir);
+              two_pairs = va.dot(dir) > 0.5 * va.norm() && va.dot(dir) > p_.two_pair_speed && travel > p_.min_travel &&
+                          (pp.pos - rpp).norm() < p_.contact_dist;
+              if (two_pairs) k.before = pp;
+            }
+          }
+          if (sp > p_.instant_speed || two_pairs) {
+            result = make_event(c, prev, now, cam_id, !two_pairs);
             last_kick_ = result->t_kick;
             ++s_.kicks;
             k.active = false;

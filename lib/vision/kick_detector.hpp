@@ -32,7 +32,11 @@ struct KickDetectorParams {
   double min_radial = 0.6;       // fraction of the relative velocity pointing away from the robot [1]
   double max_gap = 0.1;          // detections further apart than this do not form a pair [s]
   double front_offset = 0.1;     // robot centre to ball centre at the kicker [m]
+  double front_agree = 0.03;     // front-line kick point used if this close to the resting ball [m]
   double min_interval = 0.1;     // kicks closer than this in time are one kick [s]
+  double min_travel = 0.02;      // over two pairs the ball left the robot by at least this [m]
+  double two_pair_speed = 0.3;   // ... and the earlier pair moved away at least this fast [m/s]
+  double max_backtrack = 0.05;   // the kick time is at most this before the first moving sample [s]
 };
 
 struct KickEvent {
@@ -70,7 +74,8 @@ class KickDetector {
     bool active = false;
     TeamColor team = TeamColor::kYellow;
     std::uint32_t id = 0;
-    Vec2 robot_pos = Vec2::Zero();
+    Vec2 robot_pos = Vec2::Zero();  // kicker position at robot_t
+    double robot_t = 0;
     Vec2 robot_vel = Vec2::Zero();
     double robot_heading = 0;
     bool has_heading = false;
@@ -83,7 +88,8 @@ class KickDetector {
     Candidate cand;
   };
   Camera& camera(std::uint32_t id);
-  KickEvent make_event(const Camera& c, const Sample& now, std::uint32_t camera) const;
+  KickEvent make_event(const Camera& c, const Sample& prev, const Sample& now, std::uint32_t camera,
+                       bool pair_has_kick) const;
 
   KickDetectorParams p_;
   std::vector<Camera> cams_;

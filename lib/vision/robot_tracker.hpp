@@ -15,7 +15,7 @@ struct RobotTrackerParams {
   double sigma_pos = 0.0015;     // measurement noise, standard deviation [m]
   double sigma_orient = 0.01;    // measurement noise, standard deviation [rad]
   double sigma_acc = 3.0;        // white-noise acceleration, standard deviation [m/s^2]
-  double sigma_alpha = 30.0;     // white-noise angular acceleration, std. dev. [rad/s^2]
+  double sigma_alpha = 10.0;     // white-noise angular acceleration, std. dev. [rad/s^2]
   double init_sigma_vel = 1.0;   // initial velocity uncertainty [m/s]
   double init_sigma_omega = 5.0; // initial angular-velocity uncertainty [rad/s]
   double gate_speed = 6.0;       // max implied speed between prediction and detection [m/s]

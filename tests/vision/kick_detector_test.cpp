@@ -1,0 +1,76 @@
+#include "vision/kick_detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+#include "model/ball_model.hpp"
+
+using namespace sslkit;
+using namespace sslkit::vision;
+
+namespace {
+std::vector<FusedRobot> kicker_at(const Vec2& pos, double heading, double t) {
+  FusedRobot r;
+  r.team = TeamColor::kBlue;
+  r.id = 4;
+  r.state.t = t;
+  r.state.pos = pos;
+  r.state.orientation = heading;
+  r.state.has_orientation = true;
+  r.published = true;
+  return {r};
+}
+}  // namespace
+
+TEST(VisionKickDetector, DetectsWithinTwoFramesAndBacktracks) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  int delays_ok = 0, total = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Rng rng(100 + trial);
+    KickDetectorParams p;
+    KickDetector det(p);
+    const double speed = 1.0 + 0.15 * trial;  // 1 .. 7 m/s
+    const double heading = rng.uniform(-3, 3);
+    const Vec2 robot(0.5, 0.5);
+    const Vec2 ball0 = robot + 0.1 * unit(heading);
+    const double t_kick = 1.0 + rng.uniform(0, dt);
+    const FlatBall kick = FlatBall::kicked(ball0, speed * unit(heading), m);
+    std::optional<KickEvent> ev;
+    double t = 0.5;
+    for (; t < 1.3 && !ev; t += dt) {
+      const Vec2 truth = t < t_kick ? ball0 : kick.pos_at(t - t_kick);
+      ev = det.observe(0, t, truth + Vec2(rng.normal(0, 0.002), rng.normal(0, 0.002)), kicker_at(robot, heading, t));
+    }
+    ++total;
+    ASSERT_TRUE(ev.has_value()) << "speed " << speed;
+    EXPECT_EQ(ev->robot_id, 4u);
+    const double delay = (ev->t_detect - t_kick) / dt;
+    if (delay <= 2.0) ++delays_ok;
+    EXPECT_LE(delay, 3.0);
+    EXPECT_NEAR(ev->t_kick, t_kick, 0.010) << "speed " << speed;
+    EXPECT_NEAR((ev->pos - ball0).norm(), 0, 0.02);
+    // The detector's speed is a first guess (the model fit refines it); the direction is good.
+    EXPECT_GT(ev->vel.norm(), 0.3 * speed);
+    EXPECT_LT(ev->vel.norm(), 2.2 * speed);
+    EXPECT_LT(std::abs(wrap_angle(angle_of(ev->vel) - heading)), 0.25);
+  }
+  EXPECT_GE(delays_ok, total * 8 / 10);
+}
+
+TEST(VisionKickDetector, NoKickFromNoiseOrDribbling) {
+  KickDetectorParams p;
+  KickDetector det(p);
+  Rng rng(7);
+  const double dt = 1 / 75.0;
+  // A robot driving at 2 m/s with the ball at its dribbler, for 20 s, noise 3 mm.
+  for (int k = 0; k < 1500; ++k) {
+    const double t = k * dt;
+    const Vec2 robot(-3 + 2 * std::fmod(t, 3.0), 0);
+    const Vec2 ball = robot + Vec2(0.1, 0);
+    FusedRobot r = kicker_at(robot, 0, t)[0];
+    r.state.vel = Vec2(2, 0);
+    EXPECT_FALSE(det.observe(0, t, ball + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r}).has_value()) << t;
+  }
+  EXPECT_EQ(det.stats().kicks, 0u);
+}
