@@ -38,7 +38,7 @@ std::uint32_t get_be32(const char* p) {
 
 namespace {
 
-constexpr std::size_t kInitialBuffer = 256 * 1024;
+constexpr std::size_t kInitialBuffer = 64 * 1024;  // grows by doubling up to the record cap
 constexpr std::size_t kMaxKeptDamage = 1000;
 constexpr std::string_view kIndexMagic = "INDEXED";
 constexpr std::size_t kIndexTail = 8 + 7;  // back-offset + "INDEXED"
@@ -108,15 +108,16 @@ void LogReader::init() {
 std::size_t LogReader::fill(std::size_t want) {
   if (end_ - pos_ >= want || eof_) return end_ - pos_;
   if (pos_ + want > buf_.size()) {
-    // Slide the unread bytes to the front; grow only for a record larger than the
-    // buffer (bounded by the size cap, since callers never ask for more).
+    // Slide the unread bytes to the front.
     std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
     base_ += pos_;
     end_ -= pos_;
     pos_ = 0;
-    if (want > buf_.size()) buf_.resize(want);
   }
   while (end_ - pos_ < want) {
+    // Grow (doubling, at most to `want`, which callers bound by the size cap) only
+    // as data actually arrives: a header claiming 16 MiB in a short input costs nothing.
+    if (end_ == buf_.size()) buf_.resize(std::min(std::max(buf_.size() * 2, kInitialBuffer), pos_ + want));
     std::size_t r = 0;
     try {
       r = src_->read(buf_.data() + end_, buf_.size() - end_);

@@ -320,7 +320,9 @@ std::size_t EnvelopeReader::fill(std::size_t want) {
       pos_ = 0;
     }
     std::size_t old = buf_.size();
-    std::size_t chunk = std::max(kChunk, want - (old - pos_));
+    // Fixed-size reads: a length prefix claiming megabytes allocates only as the
+    // bytes really arrive.
+    std::size_t chunk = kChunk;
     buf_.resize(old + chunk);
     std::size_t r = 0;
     try {

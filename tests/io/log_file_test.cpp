@@ -359,7 +359,7 @@ TEST(IoLogFile, ConstantMemoryOn200MB) {
   EXPECT_EQ(n, records);
   EXPECT_TRUE(c.damage.empty());
   long grown_mb = (max_rss_kb() - before) / 1024;
-  // A generous bound: the reader's window is 256 KiB; 200 MB read must not show up.
+  // A generous bound: the reader's window starts at 64 KiB; 200 MB read must not show up.
   EXPECT_LT(grown_mb, 32) << "peak RSS grew by " << grown_mb << " MB while streaming 200 MB";
 }
 
