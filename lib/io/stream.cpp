@@ -267,14 +267,12 @@ EnvelopeReader::EnvelopeReader(const std::string& path, EnvelopeReaderOptions op
 
 EnvelopeReader::EnvelopeReader(std::unique_ptr<ByteSource> src, EnvelopeReaderOptions opts)
     : opts_(std::move(opts)) {
-  try {
-    auto peek = std::make_unique<PeekSource>(std::move(src));
-    gzipped_ = is_gzip_magic(peek->peek(2));
-    src_ = auto_decompress(std::move(peek));
-    kind_ = detect_kind(src_->peek(kLogMagic.size()));
-  } catch (const DataError&) {
-    throw;  // a gzip stream broken in its very first bytes: nothing to deliver
-  }
+  // A gzip stream broken in its very first bytes throws DataError here: there is
+  // nothing before the damage to deliver.
+  auto peek = std::make_unique<PeekSource>(std::move(src));
+  gzipped_ = is_gzip_magic(peek->peek(2));
+  src_ = auto_decompress(std::move(peek));
+  kind_ = detect_kind(src_->peek(kLogMagic.size()));
   source_ = opts_.source.empty() ? "log:" + src_->name() : opts_.source;
   if (kind_ == StreamKind::kLog) {
     LogReaderOptions lo = opts_.log;
