@@ -8,3 +8,7 @@ endif()
 if(TARGET sslkit_sim)
   target_link_libraries(ssl-evaluate PRIVATE sslkit_sim sslkit_io)
 endif()
+# vision (issue 5) scores fusion output against truth with lib/vision.
+if(TARGET sslkit_vision)
+  target_link_libraries(ssl-evaluate PRIVATE sslkit_vision sslkit_io)
+endif()
