@@ -18,3 +18,4 @@ target_compile_definitions(radio_latency PRIVATE SSLKIT_TOOLS_DIR="${CMAKE_BINAR
 add_dependencies(radio_latency ssl-radio)
 # lib/io: log record reading, envelope JSON / binary conversion, each with a baseline.
 sslkit_bench(bench_io SOURCES io_bench.cpp DEPS sslkit_io)
+sslkit_bench(bench_logcut SOURCES logcut_bench.cpp DEPS sslkit_logcut)

@@ -35,21 +35,28 @@ dur=$("$tool" info "$log" --json | sed -n 's/.*"duration_s": \([0-9.]*\).*/\1/p'
 from="+$(awk -v d="$dur" 'BEGIN { printf "%d", d - 20 }')s"   # the last 20 s: every byte is read
 echo "log: $(stat -c %s "$log") bytes raw, $(stat -c %s "$log.gz") bytes gzip -$level, ${dur} s of play; cut --from $from"
 
-# min and mean wall time [s] of a command over $runs runs (after one warm-up run).
+# Wall time [s] of a command over $runs runs (after one warm-up run): prints the
+# minimum on stdout, and min/mean wall plus min CPU (user + sys) on stderr. On a
+# shared machine the CPU time is the steadier figure; both are reported.
 time_it() {
   local label=$1; shift
   "$@" > /dev/null 2>&1 || true
-  local times=()
+  local rows=()
   for _ in $(seq "$runs"); do
-    local s e
-    s=$(date +%s.%N)
-    "$@" > /dev/null 2>&1 || true
-    e=$(date +%s.%N)
-    times+=("$(awk -v s="$s" -v e="$e" 'BEGIN { printf "%.4f", e - s }')")
+    rows+=("$( { /usr/bin/time -f '%e %U %S' "$@" > /dev/null 2>/dev/null; } 2>&1 | tail -1)")
   done
-  printf '%s\n' "${times[@]}" | sort -n | awk -v l="$label" '
-    { t[NR] = $1; sum += $1 } END { printf "%-34s min %.3f s  mean %.3f s  (%d runs)\n", l, t[1], sum / NR, NR }' >&2
-  printf '%s\n' "${times[@]}" | sort -n | head -1
+  printf '%s\n' "${rows[@]}" | awk -v l="$label" '
+    { w = $1; c = $2 + $3; sum += w; if (NR == 1 || w < mw) mw = w; if (NR == 1 || c < mc) mc = c }
+    END { printf "%-36s wall min %.3f s mean %.3f s, cpu min %.3f s (%d runs)\n", l, mw, sum / NR, mc, NR }' >&2
+  printf '%s\n' "${rows[@]}" | awk '{ if (NR == 1 || $1 < m) m = $1 } END { printf "%.3f\n", m }'
+}
+# Minimum CPU time (user + sys) [s] over $runs runs.
+cpu_it() {
+  local rows=()
+  for _ in $(seq "$runs"); do
+    rows+=("$( { /usr/bin/time -f '%U %S' "$@" > /dev/null 2>/dev/null; } 2>&1 | tail -1)")
+  done
+  printf '%s\n' "${rows[@]}" | awk '{ c = $1 + $2; if (NR == 1 || c < m) m = c } END { printf "%.3f\n", m }'
 }
 rss_kb() { /usr/bin/time -f '%M' "$@" 2>&1 >/dev/null | tail -1; }
 
@@ -69,12 +76,18 @@ rss_info=$(rss_kb "$tool" info "$log")
 t_seek=$(time_it "ssl-logcut cut --from (indexed)" "$tool" cut "$log" --from "$from" -o "$tmp/seek.log")
 cmp -s "$tmp/seek.log" "$tmp/out.log" && same=yes || same=NO
 
+c_cat=$(cpu_it cat "$log")
+c_cut=$(cpu_it "$tool" cut "$log" --from "$from" -o "$tmp/out.log")
+c_zcat=$(cpu_it zcat "$log.gz")
+c_gz=$(cpu_it "$tool" cut "$log.gz" --from "$from" -o "$tmp/outgz.log")
+cpu_raw=$(awk -v c="$c_cat" -v x="$c_cut" 'BEGIN { printf "%.2f", c / x }')
+cpu_gz=$(awk -v z="$c_zcat" -v x="$c_gz" 'BEGIN { printf "%.2f", x / z }')
 ratio_raw=$(awk -v c="$t_cat" -v x="$t_cut" 'BEGIN { printf "%.2f", c / x }')
 ratio_gz=$(awk -v z="$t_zcat" -v x="$t_gz" 'BEGIN { printf "%.2f", x / z }')
 pass() { awk -v v="$1" -v b="$2" -v op="$3" 'BEGIN { ok = op == ">=" ? v >= b : v <= b; print ok ? "PASS" : "FAIL" }'; }
 max_rss=$(printf '%s\n' "$rss_raw" "$rss_gz" "$rss_cmd" "$rss_all" "$rss_small" "$rss_info" | sort -n | tail -1)
-echo "bar 1  raw cut throughput / cat throughput = $ratio_raw (>= 0.8: $(pass "$ratio_raw" 0.8 '>='))"
-echo "bar 2  gz cut time / zcat time            = $ratio_gz (<= 1.1: $(pass "$ratio_gz" 1.1 '<='))"
+echo "bar 1  raw cut throughput / cat throughput = $ratio_raw wall (>= 0.8: $(pass "$ratio_raw" 0.8 '>=')); by CPU time $cpu_raw ($c_cat s / $c_cut s: $(pass "$cpu_raw" 0.8 '>='))"
+echo "bar 2  gz cut time / zcat time            = $ratio_gz wall (<= 1.1: $(pass "$ratio_gz" 1.1 '<=')); by CPU time $cpu_gz ($c_gz s / $c_zcat s: $(pass "$cpu_gz" 1.1 '<='))"
 echo "bar 3  peak RSS [KiB]: raw $rss_raw, gz $rss_gz, --before 60s $rss_cmd, full copy to gz $rss_all" \
      "(100 MB input: $rss_small), info $rss_info; max $max_rss (<= 65536: $(pass "$max_rss" 65536 '<='))"
 echo "info   indexed --from cut: $t_seek s (same bytes as the unindexed cut: $same); --command cut $t_cmd s"

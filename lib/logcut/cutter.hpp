@@ -42,7 +42,7 @@ struct CutOptions {
   bool split = false;                       // --split: each segment is its own output
   // Bound on the --before look-behind buffer (payload bytes); older items are
   // dropped from it with a warning. Keeps peak memory flat on any input.
-  std::size_t lookbehind_cap_bytes = 24u << 20;
+  std::size_t lookbehind_cap_bytes = 16u << 20;
   // Items later than --to by this much end the reading (logs are in receive order,
   // give or take a little jitter between recorder threads).
   std::int64_t past_to_slack_ns = 1'000'000'000;
