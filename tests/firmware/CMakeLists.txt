@@ -10,7 +10,10 @@ target_compile_options(test_firmware PRIVATE -Wno-double-promotion)
 add_executable(fw_emu_harness emu_harness.cpp)
 target_link_libraries(fw_emu_harness PRIVATE sslkit_fwcore sslkit_warnings nlohmann_json::nlohmann_json)
 target_include_directories(fw_emu_harness PRIVATE ${PROJECT_SOURCE_DIR}/lib)
-set(_emu_elf ${SSLKIT_FW_BINARY_DIR}/sslkit-fw-emu.elf)
+# tests/ is configured before firmware/, so find QEMU and name the image here
+# (same path as firmware/CMakeLists.txt's SSLKIT_FW_BINARY_DIR).
+find_program(SSLKIT_QEMU_ARM qemu-system-arm)
+set(_emu_elf ${CMAKE_BINARY_DIR}/firmware-arm/sslkit-fw-emu.elf)
 set(_qemu "")
 if(SSLKIT_QEMU_ARM)
   set(_qemu ${SSLKIT_QEMU_ARM})

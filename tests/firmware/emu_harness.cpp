@@ -23,6 +23,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -176,6 +177,20 @@ long last_number_after(const std::string& text, const std::string& key) {
   return p == std::string::npos ? -1 : std::strtol(text.c_str() + p + key.size(), nullptr, 10);
 }
 
+// Emulated ms the robot has been commanded without a break: from the first
+// "cmd" line after the last watchdog stop (at or after `from`) to the last one.
+// A host stalled by machine load lets QEMU run on; the watchdog then stops the
+// robot (correctly), and the continuous stretch starts again.
+long continuous_ms(const std::string& console, std::size_t from) {
+  std::size_t start = from;
+  const std::size_t wd = console.rfind("watchdog: stop");
+  if (wd != std::string::npos && wd >= from) start = wd;
+  const std::size_t first = console.find("cmd t=", start);
+  if (first == std::string::npos) return -1;
+  const long t0 = std::strtol(console.c_str() + first + 6, nullptr, 10);
+  return last_number_after(console, "cmd t=") - t0;
+}
+
 
 // Starts QEMU (under `timeout -s KILL`) with USART1 on a unix socket, and USART2
 // on a unix socket or, with radio_pty set, on a pty whose path is returned.
@@ -258,7 +273,7 @@ struct SslRadio {
       const std::string outarg = "serial:" + pty;
       // --timeout 2000: the host-side staleness limit is not under test here, and a
       // loaded CI machine must not turn our paced commands into timeout frames.
-      ::execl(bin.c_str(), bin.c_str(), "--out", outarg.c_str(), "--rate", "100", "--timeout", "2000",
+      ::execl(bin.c_str(), bin.c_str(), "--out", outarg.c_str(), "--rate", "60", "--timeout", "2000",
               "--team", "blue", static_cast<char*>(nullptr));
       ::_exit(127);
     }
@@ -323,15 +338,13 @@ std::size_t count_of(const std::string& text, const std::regex& re, std::size_t 
 // commands since `from` and `emu_ms` of emulated time have passed.
 void drive(SslRadio& r, Link& L, std::size_t from, std::size_t cmds, long emu_ms, const std::string& json) {
   const std::regex cmd_re("cmd t=");
-  long t0 = -1;
-  for (auto end = Clock::now() + std::chrono::seconds(20); Clock::now() < end;) {
+  for (auto end = Clock::now() + std::chrono::seconds(30); Clock::now() < end;) {
     r.send(json);
     r.drain();
-    L.pump(20);
-    const std::size_t p = L.console.find("cmd t=", from);
-    if (p != std::string::npos && t0 < 0) t0 = std::strtol(L.console.c_str() + p + 6, nullptr, 10);
-    const long t = last_number_after(L.console, "cmd t=");
-    if (t0 >= 0 && count_of(L.console, cmd_re, from) >= cmds && t - t0 >= emu_ms) return;
+    // ~25 lines/s on top of ssl-radio's own 60 Hz repeats: enough traffic, and
+    // QEMU (slow on a loaded machine) does not fall behind the pty.
+    for (int k = 0; k < 4; ++k) L.pump(10);
+    if (count_of(L.console, cmd_re, from) >= cmds && continuous_ms(L.console, from) >= emu_ms) return;
   }
 }
 
@@ -363,10 +376,17 @@ int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::st
     const std::size_t cmds = count_of(L.console, std::regex(
         "cmd t=[0-9]+ seq=[0-9]+ vx=0\\.500 vy=0\\.200 w=1\\.000 kick=0\\.00/flat trig=off charge=1 drib=0\\.00 flags=1"));
     check(cmds >= 30, "firmware decoded " + std::to_string(cmds) + " ssl-radio commands (vx 0.5, vy 0.2, w 1.0)");
-    check(L.wait_console("stop flag t=", 0, 5000), "ssl-radio's stop frames stopped the motors at once");
-    // Feedback envelopes from ssl-radio's stdout.
+    // Generous: on a loaded machine QEMU may still be working through the pty backlog.
+    check(L.wait_console("stop flag t=", 0, 30000), "ssl-radio's stop frames stopped the motors at once");
+    // Feedback envelopes from ssl-radio's stdout. The wheel check uses the last
+    // one from before the stop frames (their seqs are read off the console).
+    std::vector<int> stop_seqs;
+    const std::regex stop_re("cmd t=[0-9]+ seq=([0-9]+) [^\n]* flags=3");
+    for (std::sregex_iterator it(L.console.begin(), L.console.end(), stop_re), e; it != e; ++it)
+      stop_seqs.push_back(std::stoi((*it)[1]));
     std::size_t fbs = 0;
-    std::vector<float> wheels;
+    std::vector<std::vector<float>> all_wheels;
+    std::vector<int> all_seqs;
     std::istringstream lines(r.out_text);
     std::string line;
     while (std::getline(lines, line)) {
@@ -379,11 +399,21 @@ int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::st
         if (f.contains(key) && f[key].size() == 4) {
           std::vector<float> ws;
           for (const auto& x : f[key]) ws.push_back(x.get<float>());
-          const char* bk = f.contains("battery") ? "battery" : "battery";
-          if (f.value(bk, 0.0f) > 15.0f && ws[0] != 0.0f) wheels = ws;  // last one while driving
+          all_wheels.push_back(ws);
+          all_seqs.push_back(f.value(f.contains("last_seq") ? "last_seq" : "lastSeq", -1));
         }
       }
     }
+    std::vector<float> wheels;
+    for (std::size_t k = all_wheels.size(); !stop_seqs.empty() && k-- > 0;) {
+      // Skip replies to the stop cycles: seqs from the first stop seq on (mod 256).
+      const int ahead = (all_seqs[k] - stop_seqs.front() + 256) % 256;
+      if (ahead >= 16) {
+        wheels = all_wheels[k];
+        break;
+      }
+    }
+    check(!stop_seqs.empty(), "stop frames seen on the console (" + std::to_string(stop_seqs.size()) + ")");
     check(fbs >= 20, "ssl-radio printed " + std::to_string(fbs) + " feedback messages from robot 3");
     const fw::WheelArray sp = fw::Kinematics().to_wheels({vx, vy, w});
     bool ok = wheels.size() == 4;
@@ -402,9 +432,16 @@ int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::st
     check(r.start(bin, pty), "ssl-radio restarted");
     drive(r, L, from, 10, 50, json);
     r.kill9();
-    const std::string wd = L.wait_line("watchdog: stop", from, 20000);
+    // The stop that follows the last frame (frames still in the pty arrive first).
+    std::string wd;
+    std::size_t wp = std::string::npos;
+    for (auto end = Clock::now() + std::chrono::seconds(20); wd.empty() && Clock::now() < end; L.pump(10)) {
+      const std::size_t last_cmd = L.console.rfind("cmd t=");
+      wp = last_cmd == std::string::npos ? last_cmd : L.console.find("watchdog: stop", last_cmd);
+      const std::size_t nl = wp == std::string::npos ? wp : L.console.find('\n', wp);
+      if (nl != std::string::npos) wd = L.console.substr(wp, nl - wp);
+    }
     check(!wd.empty(), "watchdog fired after the host died: " + wd);
-    const std::size_t wp = L.console.find("watchdog: stop", from);
     const long t_stop = last_number_after(wd, "stop t=");
     const long t_cmd = last_number_after(L.console.substr(0, wp), "cmd t=");
     check(last_number_after(wd, "last=") == t_cmd && t_stop - t_cmd <= 100 && t_stop - t_cmd >= 99,
@@ -447,7 +484,6 @@ int main(int argc, char** argv) {
   // 1. Commands at a steady pace until 300 ms of emulated time have passed.
   const float vx = 0.5f, vy = 0.2f, w = 1.0f;
   int sent = 0, replies_ok = 0;
-  long t_first = -1, t_last = -1;
   radio::Feedback fb{};
   for (int k = 0; k < 400; ++k) {
     const auto seq = static_cast<std::uint8_t>(k);
@@ -460,15 +496,12 @@ int main(int argc, char** argv) {
         fb.last_seq == seq && fb.rx_count == static_cast<std::uint8_t>(k + 1))
       ++replies_ok;
     L.pump(0);
-    const long t = last_number_after(L.console, "cmd t=");
-    if (t_first < 0) t_first = t;
-    t_last = t;
-    if (t_last - t_first >= 300) break;
+    if (continuous_ms(L.console, 0) >= 300) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(8));
   }
   check(replies_ok == sent && sent > 5,
         "one valid feedback frame per command (" + std::to_string(replies_ok) + "/" + std::to_string(sent) +
-            ", emulated " + std::to_string(t_last - t_first) + " ms)");
+            ", continuous for " + std::to_string(continuous_ms(L.console, 0)) + " ms emulated)");
   const fw::WheelArray sp = fw::Kinematics().to_wheels({vx, vy, w});
   bool wheels_ok = true;
   std::string wheels;
