@@ -20,17 +20,25 @@ const char* defense_role_name(DefenseRole r) {
 
 namespace {
 
-// Legal spot: out of the keep-out circle, inside the field, out of our area unless goalie.
-Vec2 legalise(Vec2 p, const DefenseInput& in, bool goalie) {
+bool legal_spot(const Vec2& p, const DefenseInput& in, bool goalie) {
+  const Field& f = in.field;
+  const double r = f.max_robot_radius;
+  if (std::abs(p.x()) > f.half_length() - r + 1e-9 || std::abs(p.y()) > f.half_width() - r + 1e-9) return false;
+  if (!goalie && f.in_defense_area(p, -1, r)) return false;
+  return (p - in.ball).norm() >= in.keep_out;
+}
+
+// Out of our defence area (except the goalie) and inside the field, ignoring the ball.
+Vec2 out_of_area(Vec2 p, const DefenseInput& in, bool goalie) {
   const Field& f = in.field;
   const double r = f.max_robot_radius;
   p.x() = std::clamp(p.x(), -f.half_length() + r, f.half_length() - r);
   p.y() = std::clamp(p.y(), -f.half_width() + r, f.half_width() - r);
   if (!goalie && f.in_defense_area(p, -1, r)) {
-    // Push straight out of the area's front (x), or sideways if that is shorter.
-    double front = -f.half_length() + f.penalty_area_depth + r + 0.02;
-    double side = f.penalty_area_width / 2 + r + 0.02;
     if (f.defense_shape == DefenseAreaShape::kRectangle) {
+      // Push straight out of the area's front (x), or sideways if that is shorter.
+      double front = -f.half_length() + f.penalty_area_depth + r + 0.02;
+      double side = f.penalty_area_width / 2 + r + 0.02;
       if (front - p.x() < side - std::abs(p.y())) p.x() = front;
       else p.y() = (p.y() >= 0 ? 1 : -1) * side;
     } else {
@@ -42,14 +50,25 @@ Vec2 legalise(Vec2 p, const DefenseInput& in, bool goalie) {
       p = c + (n > 1e-9 ? d / n : Vec2(1, 0)) * (f.penalty_area_depth + r + 0.02);
     }
   }
-  Vec2 d = p - in.ball;
-  double n = d.norm();
-  if (n < in.keep_out) {
-    Vec2 dir = n > 1e-9 ? Vec2(d / n) : Vec2(-1, 0);
-    p = in.ball + dir * (in.keep_out + 1e-3);
-    if (!goalie && f.in_defense_area(p, -1, r)) p = legalise(p, in, goalie);
-  }
   return p;
+}
+
+// The legal spot nearest to p: out of the keep-out circle, inside the field, out of our area
+// unless goalie. When the circle and the area conflict, search around the ball.
+Vec2 legalise(Vec2 p, const DefenseInput& in, bool goalie) {
+  p = out_of_area(p, in, goalie);
+  if (legal_spot(p, in, goalie)) return p;
+  Vec2 d = p - in.ball;
+  double base = d.norm() > 1e-9 ? angle_of(d) : kPi;
+  for (double rad = in.keep_out + 1e-3; rad < in.keep_out + 3.0; rad += 0.1) {
+    for (int k = 0; k <= 36; ++k) {
+      // 0, +10, -10, +20, ... degrees from the wanted direction.
+      double off = ((k + 1) / 2) * (kPi / 18) * (k % 2 ? 1 : -1);
+      Vec2 c = in.ball + unit(base + off) * rad;
+      if (legal_spot(c, in, goalie)) return c;
+    }
+  }
+  return p;  // no legal spot within 3 m of the circle (cannot happen on a real field)
 }
 
 }  // namespace
@@ -63,13 +82,15 @@ std::vector<DefensePosition> defense_positions(const DefenseSetup& d, const Defe
     if (full()) return;
     out.push_back({legalise(p, in, role == DefenseRole::kGoalie), role, marks});
   };
-  // Goalie: bisector of the angle post-ball-post, depth from the goal centre.
+  // Goalie: on the bisector of the angle post-ball-post, `depth` from where it meets the goal
+  // line (angle bisector theorem: it splits the mouth in the ratio of the post distances).
   if (d.goalie.enabled) {
     Vec2 p1(-f.half_length(), f.goal_width / 2), p2(-f.half_length(), -f.goal_width / 2);
-    Vec2 b = (p1 - in.ball).normalized() + (p2 - in.ball).normalized();
-    Vec2 dir = b.norm() > 1e-9 ? Vec2(-b.normalized()) : Vec2(1, 0);  // from the goal towards the ball
-    if (dir.x() < 0.05) dir = Vec2(1, 0);
-    add(goal + dir * d.goalie.depth, DefenseRole::kGoalie);
+    double d1 = (p1 - in.ball).norm(), d2 = (p2 - in.ball).norm();
+    Vec2 on_line = d1 + d2 > 1e-9 ? Vec2(p2 + (p1 - p2) * (d2 / (d1 + d2))) : goal;
+    Vec2 dir = (in.ball - on_line).norm() > 1e-9 ? Vec2((in.ball - on_line).normalized()) : Vec2(1, 0);
+    if (dir.x() < 0.05) dir = Vec2(1, 0);  // ball behind the goal line: stay in front
+    add(on_line + dir * d.goalie.depth, DefenseRole::kGoalie);
   }
   const Vec2 to_goal = (goal - in.ball).norm() > 1e-9 ? Vec2((goal - in.ball).normalized()) : Vec2(-1, 0);
   for (const auto& bl : d.blockers)

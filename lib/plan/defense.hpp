@@ -2,7 +2,7 @@
 // Parametric defence set-ups at a free kick (PLANNING.md §3.5): used by our robots at the
 // opponent's free kick and, by the evaluator (#9), as the opponent models at ours.
 // Families, combined in this priority order until the robots run out:
-//   goalie   on the bisector of the ball-post angle, `depth` in front of the goal centre;
+//   goalie   on the bisector of the post-ball-post angle, `depth` from where it meets the goal line;
 //   blockers at `distance` from the ball, `angle` off the ball-goal line (a ZJU-style
 //            3-robot wall is three blockers at -0.34, 0, +0.34 rad);
 //   wall     k robots on the defence-area boundary (+ offset), centred on the ball-goal line;
@@ -25,7 +25,7 @@ namespace sslkit::plan {
 struct DefenseSetup {
   struct Goalie {
     bool enabled = true;
-    double depth = 0.3;  // [m] from the goal centre along the bisector
+    double depth = 0.3;  // [m] along the bisector from where it meets the goal line
   } goalie;
   struct Blocker {
     double distance = 0.65;  // [m] ball to robot centre (>= keep-out + robot radius)

@@ -1,0 +1,109 @@
+// Skills: moveTo with obstacle avoidance on bang-bang profiles, receive, kick aiming.
+#include "plan/skills.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace sslkit;
+using namespace sslkit::plan;
+
+namespace {
+
+Robot at(double x, double y, double theta = 0) {
+  Robot r;
+  r.pos = {x, y};
+  r.theta = theta;
+  return r;
+}
+
+// Integrates a skill for `seconds` at 60 Hz with perfect velocity tracking.
+template <class F>
+Robot drive(Robot r, double seconds, F skill, double* min_dist = nullptr, Vec2 obstacle = Vec2(1e9, 1e9)) {
+  const double dt = 1.0 / 60;
+  for (double t = 0; t < seconds; t += dt) {
+    Motion m = skill(r);
+    r.vel = m.vel;
+    r.pos += m.vel * dt;
+    r.theta = wrap_angle(r.theta + m.angular * dt);
+    if (min_dist) *min_dist = std::min(*min_dist, (r.pos - obstacle).norm());
+  }
+  return r;
+}
+
+TEST(PlanSkills, AvoidObstaclesDetoursOnlyWhenBlocked) {
+  std::vector<Obstacle> obs{{{1.0, 0.0}, 0.09}};
+  Vec2 via = avoid_obstacles({0, 0}, {2, 0}, obs, 0.22);
+  EXPECT_GE((via - obs[0].pos).norm(), 0.22);
+  EXPECT_NE(via, Vec2(2, 0));
+  EXPECT_EQ(avoid_obstacles({0, 0}, {2, 1.5}, obs, 0.22), Vec2(2, 1.5));
+  EXPECT_EQ(avoid_obstacles({0, 0}, {2, 0}, {}, 0.22), Vec2(2, 0));
+}
+
+TEST(PlanSkills, MoveToReachesTheTargetAroundAnObstacleWithinLimits) {
+  SkillParams p;
+  p.max_speed = 1.5;  // STOP speed
+  std::vector<Obstacle> obs{{{1.0, 0.02}, 0.09}};
+  double min_d = 1e9;
+  double max_v = 0;
+  Robot end = drive(at(0, 0), 4.0, [&](const Robot& r) {
+    Motion m = move_to(r, {2.0, 0.0}, kPi / 2, obs, p);
+    max_v = std::max(max_v, m.vel.norm());
+    return m;
+  }, &min_d, obs[0].pos);
+  EXPECT_LT((end.pos - Vec2(2.0, 0.0)).norm(), 0.03);
+  EXPECT_NEAR(end.theta, kPi / 2, 0.05);
+  EXPECT_GT(min_d, 0.18);  // never touched the obstacle
+  EXPECT_LE(max_v, 1.5 + 1e-9);
+}
+
+TEST(PlanSkills, KickFiresOnlyWhenBehindAndAimed) {
+  SkillParams p;
+  Vec2 ball(0, 0), target(3, 0);
+  // Behind the ball, facing the target: push and fire.
+  SkillCommand c = kick_ball(at(-0.11, 0, 0), ball, target, 4.5, KickType::kFlat, {}, p);
+  EXPECT_EQ(c.kick, KickType::kFlat);
+  EXPECT_DOUBLE_EQ(c.kick_speed, 4.5);
+  // Aimed 0.2 rad off: no kick.
+  EXPECT_EQ(kick_ball(at(-0.11, 0, 0.2), ball, target, 4.5, KickType::kFlat, {}, p).kick, KickType::kNone);
+  // In front of the ball: go around it, never through it, and fire once behind and aimed.
+  Robot r = at(0.4, 0.0, kPi);
+  EXPECT_EQ(kick_ball(r, ball, target, 4.5, KickType::kChip, {}, p).kick, KickType::kNone);
+  double min_d = 1e9;
+  bool fired = false;
+  for (int i = 0; i < 240 && !fired; ++i) {
+    SkillCommand k = kick_ball(r, ball, target, 4.5, KickType::kChip, {}, p);
+    if (k.kick == KickType::kChip) {
+      fired = true;
+      EXPECT_LT(r.pos.x(), 0.0);  // from behind the ball
+      EXPECT_NEAR(wrap_angle(r.theta), 0.0, p.aim_tolerance + 1e-9);
+      break;
+    }
+    r.vel = k.motion.vel;
+    r.pos += r.vel / 60.0;
+    r.theta = wrap_angle(r.theta + k.motion.angular / 60.0);
+    min_d = std::min(min_d, (r.pos - ball).norm());
+  }
+  EXPECT_TRUE(fired);
+  EXPECT_GT(min_d, 0.09);  // the hull never overlapped the ball before the kick
+}
+
+TEST(PlanSkills, ReceiveMovesToTheInterceptionPoint) {
+  SkillParams p;
+  BallParams prm;
+  BallTrajectory traj(FlatBall::kicked({0, 0}, {4.0, 0}, prm));
+  Robot r = at(2.0, 0.6, -kPi / 2);
+  SkillCommand c = receive(r, traj, {}, p);
+  EXPECT_LT(c.motion.vel.y(), -0.01);  // towards the ball's line
+  EXPECT_GT(c.dribbler, 0);
+  Robot end = drive(r, 1.5, [&](const Robot& rr) { return receive(rr, traj, {}, p).motion; });
+  EXPECT_LT(std::abs(end.pos.y()), 0.1);
+}
+
+TEST(PlanSkills, RobotFrameConversion) {
+  Vec2 v = to_robot_frame({0, 1}, kPi / 2);
+  EXPECT_NEAR(v.x(), 1, 1e-12);
+  EXPECT_NEAR(v.y(), 0, 1e-12);
+  v = to_robot_frame({1, 0}, kPi / 2);
+  EXPECT_NEAR(v.y(), -1, 1e-12);  // moving +x while facing +y is moving to the right
+}
+
+}  // namespace
