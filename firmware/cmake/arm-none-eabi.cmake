@@ -8,11 +8,13 @@ find_program(ARM_NONE_EABI_GCC arm-none-eabi-gcc REQUIRED)
 find_program(ARM_NONE_EABI_GXX arm-none-eabi-g++ REQUIRED)
 find_program(ARM_NONE_EABI_OBJCOPY arm-none-eabi-objcopy REQUIRED)
 find_program(ARM_NONE_EABI_SIZE arm-none-eabi-size REQUIRED)
+find_program(ARM_NONE_EABI_OBJDUMP arm-none-eabi-objdump REQUIRED)
 set(CMAKE_C_COMPILER ${ARM_NONE_EABI_GCC})
 set(CMAKE_CXX_COMPILER ${ARM_NONE_EABI_GXX})
 set(CMAKE_ASM_COMPILER ${ARM_NONE_EABI_GCC})
 set(CMAKE_OBJCOPY ${ARM_NONE_EABI_OBJCOPY} CACHE FILEPATH "" FORCE)
 set(CMAKE_SIZE ${ARM_NONE_EABI_SIZE} CACHE FILEPATH "" FORCE)
+set(CMAKE_OBJDUMP ${ARM_NONE_EABI_OBJDUMP} CACHE FILEPATH "" FORCE)
 
 # Without this, CMake's compiler check links a test program and fails on
 # newlib's missing _exit (FIRMWARE.md 4.2).

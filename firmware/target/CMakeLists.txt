@@ -39,7 +39,8 @@ target_include_directories(fw_core PUBLIC ${FW} ${SSLKIT_SOURCE_DIR}/lib)
 target_compile_options(fw_core PRIVATE ${FW_WARNINGS} ${FW_OPT})
 
 # fw_image(NAME SOURCES... DEFINES... [BARS]): one linked image plus .bin/.hex and
-# the size report; BARS fails the build above 64 KiB flash / 16 KiB static RAM.
+# the size report; BARS (the release image) fails the build above 64 KiB flash /
+# 16 KiB static RAM, or if a semihosting `bkpt 0xab` slipped into it.
 function(fw_image name)
   cmake_parse_arguments(I "BARS" "" "SOURCES;DEFINES" ${ARGN})
   add_executable(${name} ${FW}/hal/startup.cpp ${I_SOURCES})
@@ -60,7 +61,7 @@ function(fw_image name)
     VERBATIM)
   # The report runs at every build (not only after a relink), as asked.
   add_custom_target(${name}_size ALL
-    COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${name}> -DSIZE=${CMAKE_SIZE}
+    COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${name}> -DSIZE=${CMAKE_SIZE} -DOBJDUMP=${CMAKE_OBJDUMP}
             -DMAP=${CMAKE_CURRENT_BINARY_DIR}/${name}.map -DBARS=${bars}
             -P ${FW}/cmake/size_report.cmake
     DEPENDS ${name} VERBATIM)
