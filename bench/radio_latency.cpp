@@ -5,7 +5,11 @@
 // just before the write() to the moment the pty master has read the radio packet carrying the
 // new value (robot 0's vx is unique per command).
 //
-//   build/bench/radio_latency [N=1000] [input rate Hz=100] [rt priority=0] [json|pb] [path to ssl-radio]
+//   build/bench/radio_latency [N=1000] [input rate Hz=100] [rt priority=0] [json|pb|baseline] [path to ssl-radio]
+//
+// "baseline" replaces ssl-radio by cat(1) with its stdout on the pty and writes the ready-made
+// serial frames: the same pipe -> process -> pty path with no work in between, i.e. the floor
+// this machine's scheduler sets.
 //
 // With an rt priority > 0, ssl-radio runs with --realtime PRIO and this program switches itself
 // to SCHED_FIFO too (so the measuring side is not the one delayed).
@@ -34,6 +38,7 @@ int main(int argc, char** argv) {
   const double rate = argc > 2 ? std::atof(argv[2]) : 100.0;
   const int rt = argc > 3 ? std::atoi(argv[3]) : 0;
   const bool pb = argc > 4 && std::string(argv[4]) == "pb";
+  const bool baseline = argc > 4 && std::string(argv[4]) == "baseline";
   const std::string tool = argc > 5 ? argv[5] : std::string(SSLKIT_TOOLS_DIR) + "/ssl-radio";
   int master = -1, slave = -1;
   char name[128];
@@ -50,6 +55,11 @@ int main(int argc, char** argv) {
     dup2(in[0], 0);
     close(in[0]);
     close(in[1]);
+    if (baseline) {
+      dup2(slave, 1);
+      execlp("cat", "cat", static_cast<char*>(nullptr));
+      _exit(127);
+    }
     const std::string out = std::string("serial:") + name;
     const std::string prio = std::to_string(rt);
     if (rt > 0)
@@ -82,7 +92,19 @@ int main(int argc, char** argv) {
       line += c;
     }
     line += "]}}\n";
-    if (pb) {  // the same envelope, length-delimited binary
+    if (baseline) {  // the radio packet ssl-radio would write, already framed
+      CommandFrame f;
+      f.count = 3;
+      f.last = false;
+      for (int id = 0; id < 3; ++id) {
+        f.robots[id].id = static_cast<std::uint8_t>(id);
+        f.robots[id].vx = id == 0 ? vx : 500;
+      }
+      std::uint8_t raw[kCommandFrameSize], framed[kSerialFrameMax];
+      encode_command(f, raw);
+      const std::size_t k = serial_frame(raw, sizeof raw, framed, sizeof framed);
+      line.assign(reinterpret_cast<const char*>(framed), k);
+    } else if (pb) {  // the same envelope, length-delimited binary
       sslkit::Envelope env;
       if (!sslkit::envelope_from_json(line.substr(0, line.size() - 1), env)) return 1;
       const std::string body = env.SerializeAsString();
@@ -136,7 +158,7 @@ int main(int argc, char** argv) {
   std::sort(lat.begin(), lat.end());
   auto pct = [&](double p) { return lat[std::min(lat.size() - 1, static_cast<std::size_t>(p * static_cast<double>(lat.size())))]; };
   std::printf("commands %d, frames matched %zu, missed %d, input rate %.0f Hz, rt priority %d, %s\n", n,
-              lat.size(), missed, rate, rt, pb ? "pb" : "json");
+              lat.size(), missed, rate, rt, baseline ? "baseline (cat)" : pb ? "pb" : "json");
   std::printf("latency [us]: min %.1f  p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", lat.front(), pct(0.5), pct(0.9),
               pct(0.99), lat.back());
   std::printf("bar p99 <= 1000 us: %s\n", pct(0.99) <= 1000.0 ? "met" : "NOT met");
