@@ -43,7 +43,8 @@ time_it() {
   "$@" > /dev/null 2>&1 || true
   local rows=()
   for _ in $(seq "$runs"); do
-    rows+=("$( { /usr/bin/time -f '%e %U %S' "$@" > /dev/null 2>/dev/null; } 2>&1 | tail -1)")
+    /usr/bin/time -o "$tmp/time.txt" -f '%e %U %S' "$@" > /dev/null 2>&1 || true
+    rows+=("$(tail -1 "$tmp/time.txt")")
   done
   printf '%s\n' "${rows[@]}" | awk -v l="$label" '
     { w = $1; c = $2 + $3; sum += w; if (NR == 1 || w < mw) mw = w; if (NR == 1 || c < mc) mc = c }
@@ -54,11 +55,15 @@ time_it() {
 cpu_it() {
   local rows=()
   for _ in $(seq "$runs"); do
-    rows+=("$( { /usr/bin/time -f '%U %S' "$@" > /dev/null 2>/dev/null; } 2>&1 | tail -1)")
+    /usr/bin/time -o "$tmp/time.txt" -f '%U %S' "$@" > /dev/null 2>&1 || true
+    rows+=("$(tail -1 "$tmp/time.txt")")
   done
   printf '%s\n' "${rows[@]}" | awk '{ c = $1 + $2; if (NR == 1 || c < m) m = c } END { printf "%.3f\n", m }'
 }
-rss_kb() { /usr/bin/time -f '%M' "$@" 2>&1 >/dev/null | tail -1; }
+rss_kb() {
+  /usr/bin/time -o "$tmp/time.txt" -f '%M' "$@" > /dev/null 2>&1 || true
+  tail -1 "$tmp/time.txt"
+}
 
 cat "$log" > /dev/null  # page cache warm
 t_cat=$(time_it "cat big.log > /dev/null" cat "$log")

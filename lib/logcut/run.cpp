@@ -339,7 +339,13 @@ CutResult run_cut(const CutRequest& req) {
         warn(std::string(e.what()) + "; reading without it", e.where());
       }
       if (!offs) continue;
-      auto plan = plan_seek(*r, *offs, [&](std::int64_t first) { return *cutter_ptr->seek_time(first); });
+      std::optional<SeekPlan> plan;
+      try {
+        plan = plan_seek(*r, *offs, [&](std::int64_t first) { return *cutter_ptr->seek_time(first); });
+      } catch (const DataError& e) {  // an index that does not match the data: read it all
+        warn(std::string(e.what()) + "; reading without the index", e.where());
+        plan.reset();
+      }
       if (!plan) {
         r->seek((*offs)[0]);
         continue;
