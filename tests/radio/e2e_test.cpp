@@ -16,6 +16,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/time.hpp"
 #include "grSim_Packet.pb.h"
 #include "grSim_Robotstatus.pb.h"
@@ -516,6 +517,59 @@ TEST(RadioRunner, FakeTransportGetsCommandThenStopCycles) {
     EXPECT_TRUE(t.cycles[i].robots[0].flags & kFlagStop);
     EXPECT_GE(t.cycles[i].t_ns - t.cycles[i - 1].t_ns, 5 * kMs - kMs / 10);  // min gap apart
   }
+}
+
+// Input for the runner tests: a list of messages, then end of input or an exception.
+struct ListInput : CommandInput {
+  std::vector<sslkit::Envelope> msgs;
+  std::size_t next_i = 0;
+  bool throw_at_end = false;
+  int next(sslkit::Envelope& env, int) override {
+    if (next_i == msgs.size()) {
+      if (throw_at_end) throw sslkit::DataError("broken input", "test:42");
+      return -1;
+    }
+    env = msgs[next_i++];
+    return 1;
+  }
+  int poll_fd() const override { return -1; }
+  bool ready() const override { return true; }
+};
+
+sslkit::Envelope command_env(unsigned id, float vx, ::Team team) {
+  sslkit::Envelope env;
+  env.mutable_commands()->set_team(team);
+  auto* c = env.mutable_commands()->add_commands();
+  c->set_id(id);
+  c->set_vel_forward(vx);
+  return env;
+}
+
+TEST(RadioRunner, TeamComesFromTheStreamWhenNotGiven) {
+  ListInput in;
+  in.msgs.push_back(command_env(2, 1.0f, ::YELLOW));
+  FakeTransport t;
+  RunOptions ro;
+  ro.team_given = false;
+  ro.stop_cycles = 1;
+  run_radio(in, t, [](const sslkit::Envelope&) {}, ro, stderr);
+  ASSERT_EQ(t.cycles.size(), 2u);
+  EXPECT_TRUE(t.cycles[0].yellow);
+  EXPECT_TRUE(t.cycles[1].yellow);
+  EXPECT_FLOAT_EQ(t.cycles[0].robots[0].sp.vel_forward, 1.0f);
+}
+
+TEST(RadioRunner, InputErrorStillSendsStopCyclesThenThrows) {
+  ListInput in;
+  in.msgs.push_back(command_env(4, 2.0f, ::BLUE));
+  in.throw_at_end = true;
+  FakeTransport t;
+  RunOptions ro;
+  ro.stop_cycles = 2;
+  EXPECT_THROW(run_radio(in, t, [](const sslkit::Envelope&) {}, ro, stderr), sslkit::DataError);
+  ASSERT_GE(t.cycles.size(), 2u);
+  EXPECT_TRUE(t.cycles.back().stop);
+  EXPECT_TRUE(t.cycles[t.cycles.size() - 2].stop);
 }
 
 }  // namespace
