@@ -85,7 +85,7 @@ void envelope_reader(const std::uint8_t* data, std::size_t size) {
     int n = 0;
     while (r.next(env)) {
       // Everything read must be writable again in both encodings.
-      if (++n > 50) continue;  // bound the per-input cost
+      if (++n > 8) continue;  // JSON is the slow part: bound the per-input cost
       try {
         std::string json = envelope_to_json(env);
         Envelope back;
