@@ -387,6 +387,7 @@ int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::st
     std::size_t fbs = 0;
     std::vector<std::vector<float>> all_wheels;
     std::vector<int> all_seqs;
+    float max_cap = 0.0f;
     std::istringstream lines(r.out_text);
     std::string line;
     while (std::getline(lines, line)) {
@@ -395,6 +396,7 @@ int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::st
       for (const auto& f : j["feedback"].value("feedback", nlohmann::json::array())) {
         if (f.value("id", 0) != 3) continue;
         ++fbs;
+        max_cap = std::max(max_cap, f.value("capacitor", 0.0f));
         const char* key = f.contains("wheel_speeds") ? "wheel_speeds" : "wheelSpeeds";
         if (f.contains(key) && f[key].size() == 4) {
           std::vector<float> ws;
@@ -414,6 +416,9 @@ int run_ssl_radio(const std::string& qemu, const std::string& elf, const std::st
       }
     }
     check(!stop_seqs.empty(), "stop frames seen on the console (" + std::to_string(stop_seqs.size()) + ")");
+    check(L.console.find("off -> charging") != std::string::npos && max_cap >= 10.0f,
+          "charge=true started the kicker charging (capacitor up to " + std::to_string(max_cap) +
+              " V in ssl-radio's feedback)");
     check(fbs >= 20, "ssl-radio printed " + std::to_string(fbs) + " feedback messages from robot 3");
     const fw::WheelArray sp = fw::Kinematics().to_wheels({vx, vy, w});
     bool ok = wheels.size() == 4;
