@@ -24,8 +24,9 @@ Vec2 Camera::ground_projection(const Vec3& world, double ball_radius) const {
   return pos.head<2>() + (world.head<2>() - pos.head<2>()) * s;
 }
 
-CameraRig::CameraRig(const Field& field, const CameraConfig& cfg, std::uint64_t seed, double start_time)
-    : field_(field), cfg_(cfg), rng_(seed) {
+CameraRig::CameraRig(const Field& field, const CameraConfig& cfg, std::uint64_t seed, double start_time,
+                     std::int64_t epoch_ns)
+    : field_(field), cfg_(cfg), rng_(seed), epoch_(static_cast<double>(epoch_ns) * 1e-9) {
   if (cfg_.count < 1 || cfg_.count > 16) throw UsageError("camera count must be 1..16");
   if (!(cfg_.rate >= 1 && cfg_.rate <= 1000)) throw UsageError("camera rate must be 1..1000 Hz");
   int nx = cfg_.count >= 8 ? cfg_.count / 2 : (cfg_.count >= 2 ? cfg_.count / 2 : 1);
@@ -62,7 +63,7 @@ CameraRig::CameraRig(const Field& field, const CameraConfig& cfg, std::uint64_t 
       double rate = cfg_.rate * (1 + rng_.uniform(-cfg_.rate_spread, cfg_.rate_spread));
       c.period = 1.0 / rate;
       c.next_capture = start_time + rng_.uniform(0, c.period);
-      c.camera_clock_offset = rng_.uniform(100, 10000) - start_time;  // camera clock: seconds since boot
+      c.camera_clock_offset = rng_.uniform(100, 10000);  // camera clock: seconds since boot
       c.frame_number = static_cast<std::uint32_t>(rng_.below(100000));
       cams_.push_back(c);
     }
@@ -82,9 +83,7 @@ void CameraRig::capture(const World& w, std::vector<CameraFrame>& out) {
       detect(w, c, tc, &pkt);
       CameraFrame f;
       f.camera_id = c.id;
-      f.t_receive = pkt.detection().t_sent() + cfg_.network_delay;
-      // The receive time is on the sim clock; t_sent carries the camera clock offset only in
-      // t_capture_camera, so the two stay consistent.
+      f.t_receive = pkt.detection().t_sent() - epoch_ + cfg_.network_delay;  // world time
       pkt.SerializeToString(&f.bytes);
       out.push_back(std::move(f));
       c.next_capture += c.period;
@@ -97,7 +96,7 @@ void CameraRig::detect(const World& w, Camera& c, double t_capture, SSL_WrapperP
   out->Clear();
   auto* d = out->mutable_detection();
   d->set_frame_number(c.frame_number++);
-  double tc = t_capture + rng_.normal(0, cfg_.timestamp_jitter);
+  double tc = epoch_ + t_capture + rng_.normal(0, cfg_.timestamp_jitter);
   d->set_t_capture(tc);
   d->set_t_sent(tc + std::max(0.001, rng_.normal(cfg_.processing_delay, cfg_.processing_jitter)));
   d->set_t_capture_camera(t_capture + c.camera_clock_offset);

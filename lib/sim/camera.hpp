@@ -74,7 +74,10 @@ struct CameraFrame {
 
 class CameraRig {
  public:
-  CameraRig(const Field& field, const CameraConfig& cfg, std::uint64_t seed, double start_time = 0);
+  // start_time: world time of the first frames [s]; epoch_ns: Unix time of world time 0,
+  // added to every t_capture / t_sent (the receive times in CameraFrame stay world time).
+  CameraRig(const Field& field, const CameraConfig& cfg, std::uint64_t seed, double start_time = 0,
+            std::int64_t epoch_ns = 0);
 
   const std::vector<Camera>& cameras() const { return cams_; }
   const CameraConfig& config() const { return cfg_; }
@@ -94,6 +97,7 @@ class CameraRig {
   Rng rng_;
   std::vector<Camera> cams_;
   double next_ = 0;
+  double epoch_ = 0;  // [s]
 };
 
 }  // namespace sslkit::sim

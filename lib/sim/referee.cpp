@@ -25,7 +25,6 @@ const char* outcome_name(Outcome o) {
 
 namespace {
 
-std::uint64_t unix_us(double t) { return static_cast<std::uint64_t>(std::max<std::int64_t>(0, s_to_us(t))); }
 
 void set_vec(Vector2* v, const Vec3& p) {
   v->set_x(static_cast<float>(p.x()));
@@ -33,6 +32,10 @@ void set_vec(Vector2* v, const Vec3& p) {
 }
 
 }  // namespace
+
+std::uint64_t RefereeModel::unix_us(double t) const {
+  return static_cast<std::uint64_t>(std::max<std::int64_t>(0, cfg_.epoch_ns / 1000 + s_to_us(t)));
+}
 
 RefereeModel::RefereeModel(RefereeConfig cfg) : cfg_(std::move(cfg)) {
   if (!cfg_.rules.indirect_free_kicks) cfg_.indirect = false;

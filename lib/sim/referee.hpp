@@ -50,6 +50,8 @@ struct RefereeConfig {
   double stage_time = 300.0;         // [s] stage length (NORMAL_FIRST_HALF)
   double stage_elapsed = 60.0;       // [s] already elapsed when the episode starts
   std::string source_identifier = "sslkit-sim";
+  // Unix time [ns] of world time 0: every timestamp in the messages is epoch + world time.
+  std::int64_t epoch_ns = 0;
   // Not a free kick: STOP, then FORCE_START and normal play that never ends by itself
   // (scenario logs with free play). Game events (goals, ball out) are still reported.
   bool force_start = false;
@@ -92,6 +94,7 @@ class RefereeModel {
   void add_event(GameEvent&& e);
   int free_kick_command() const;
   int placement_command() const;
+  std::uint64_t unix_us(double t) const;  // world time -> Unix us
 
   RefereeConfig cfg_;
   RefPhase phase_ = RefPhase::kIdle;

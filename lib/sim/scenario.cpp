@@ -1,6 +1,8 @@
 #include "sim/scenario.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 
@@ -191,7 +193,9 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
                                return k;
                              }());
   std::vector<ScenarioSummary> summaries;
-  double t0 = opt.start_time;
+  // World time starts at 0 in every scenario; timestamps are epoch + world time, with the
+  // epoch in integer ns so the Unix times in the log do not lose precision.
+  std::int64_t epoch_ns = s_to_ns(opt.start_time);
   std::uint64_t truth_seq = 0;
   for (std::size_t si = 0; si < opt.scenarios.size(); ++si) {
     const Def& def = *find_def(opt.scenarios[si]);
@@ -201,7 +205,9 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
     EpisodeConfig cfg;
     cfg.world.rules = *rules;
     cfg.world.dt = opt.dt;
-    cfg.world.start_time = t0;
+    cfg.world.start_time = 0;
+    cfg.referee.epoch_ns = epoch_ns;
+    const double t0 = 0;
     cfg.referee.rules = *rules;
     cfg.referee.stop_duration = 1.0;
     cfg.referee.blue_on_positive_half = rng.chance(0.5);
@@ -290,10 +296,10 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
       w.teleport_ball({-2.8, 0.02, 0});
     }
 
-    CameraRig rig(field, opt.camera, Rng::derive(opt.seed, si * 16 + 6).next(), t0);
+    CameraRig rig(field, opt.camera, Rng::derive(opt.seed, si * 16 + 6).next(), t0, epoch_ns);
     ScenarioSummary sum;
     sum.name = name;
-    sum.t_start = t0;
+    sum.t_start = static_cast<double>(epoch_ns) * 1e-9;
     std::vector<Pending> pending;
     std::vector<CameraFrame> frames;
     std::uint64_t seq = 0;
@@ -302,7 +308,7 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
         return a.t_ns != b.t_ns ? a.t_ns < b.t_ns : a.seq < b.seq;
       });
       std::size_t k = 0;
-      std::int64_t lim = s_to_ns(upto);
+      std::int64_t lim = upto > 1e17 ? INT64_MAX : epoch_ns + s_to_ns(upto);
       while (k < pending.size() && pending[k].t_ns <= lim) {
         if (sink.log) sink.log(pending[k].t_ns, pending[k].type, pending[k].payload);
         ++k;
@@ -312,7 +318,7 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
     auto push_geometry = [&](double t) {
       SSL_WrapperPacket g;
       rig.geometry(cfg.world.ball, g.mutable_geometry());
-      pending.push_back({s_to_ns(t), seq++, 4, g.SerializeAsString()});
+      pending.push_back({epoch_ns + s_to_ns(t), seq++, 4, g.SerializeAsString()});
     };
     const double t_end = t0 + duration;
     double next_geometry = t0, next_truth = t0;
@@ -336,21 +342,21 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
       frames.clear();
       rig.capture(w, frames);
       for (CameraFrame& f : frames) {
-        pending.push_back({s_to_ns(f.t_receive), seq++, 4, std::move(f.bytes)});
+        pending.push_back({epoch_ns + s_to_ns(f.t_receive), seq++, 4, std::move(f.bytes)});
         ++sum.vision_frames;
       }
       if (ep.referee().poll(t, &ref_msg)) {
-        pending.push_back({s_to_ns(t + 0.0001), seq++, 3, ref_msg.SerializeAsString()});
+        pending.push_back({epoch_ns + s_to_ns(t + 0.0001), seq++, 3, ref_msg.SerializeAsString()});
         ++sum.referee_messages;
       }
       if (opt.truth_rate > 0 && t >= next_truth - 1e-9) {
         next_truth += 1.0 / opt.truth_rate;
         if (sink.truth) {
           env.Clear();
-          env.set_t_ns(s_to_ns(t));
+          env.set_t_ns(epoch_ns + s_to_ns(t));
           env.set_source("ssl-evaluate generate");
           env.set_seq(truth_seq);
-          w.to_truth(env.mutable_truth(), truth_seq);
+          w.to_truth(env.mutable_truth(), truth_seq, epoch_ns);
           sink.truth(env);
         }
         ++truth_seq;
@@ -363,10 +369,10 @@ std::vector<ScenarioSummary> generate(const GenerateOptions& opt, const Scenario
       }
     }
     flush(1e300);
-    sum.t_end = w.time();
+    sum.t_end = sum.t_start + w.time();
     sum.outcome = free_kick ? outcome_name(ep.result().outcome) : "none";
     summaries.push_back(sum);
-    t0 = w.time() + opt.gap;
+    epoch_ns += s_to_ns(w.time() + opt.gap);
   }
   return summaries;
 }

@@ -562,11 +562,12 @@ void World::check_out_of_play(const Vec3& before) {
 
 // ---------------------------------------------------------------- truth
 
-void World::to_truth(WorldState* out, std::uint64_t frame_number) const {
+void World::to_truth(WorldState* out, std::uint64_t frame_number, std::int64_t epoch_ns) const {
   out->Clear();
   out->set_frame_number(frame_number);
-  out->set_t(t_);
-  out->set_t_capture_latest(t_);
+  const double t = static_cast<double>(epoch_ns) * 1e-9 + t_;
+  out->set_t(t);
+  out->set_t_capture_latest(t);
   auto* b = out->add_balls();
   auto* bp = b->mutable_pos();
   bp->set_x(static_cast<float>(ball_.pos.x()));

@@ -178,8 +178,8 @@ class World {
   // Highest ball z since the last touch [m] (rules: chips over 0.15 m cannot score directly).
   double max_height_since_touch() const { return max_z_since_touch_; }
 
-  // Ground truth as the stream's WorldState (SI units), stamped with time().
-  void to_truth(WorldState* out, std::uint64_t frame_number = 0) const;
+  // Ground truth as the stream's WorldState (SI units), stamped epoch + time() [s].
+  void to_truth(WorldState* out, std::uint64_t frame_number = 0, std::int64_t epoch_ns = 0) const;
 
  private:
   void step_robots(double dt);
