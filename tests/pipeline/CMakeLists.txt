@@ -4,3 +4,5 @@ sslkit_test(test_pipeline_cli SOURCES cli_test.cpp run_tool.cpp DEPS sslkit_core
 add_dependencies(test_pipeline_cli ssl-vision-fuse ssl-plan-freekick ssl-radio ssl-logcut ssl-evaluate)
 sslkit_test(test_pipeline_logcut SOURCES logcut_test.cpp run_tool.cpp DEPS sslkit_logcut)
 add_dependencies(test_pipeline_logcut ssl-logcut)
+sslkit_test(test_pipeline_generate SOURCES generate_test.cpp run_tool.cpp DEPS sslkit_io)
+add_dependencies(test_pipeline_generate ssl-evaluate)
