@@ -2,4 +2,4 @@
 file(GLOB VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 sslkit_module(vision
   SOURCES ${VISION_SOURCES}
-  DEPS sslkit_model sslkit_geom sslkit_core sslkit_proto Eigen3::Eigen)
+  DEPS sslkit_io sslkit_model nlohmann_json::nlohmann_json sslkit_geom sslkit_core sslkit_proto Eigen3::Eigen)

@@ -1,1 +1,1 @@
-sslkit_tool(ssl-vision-fuse SOURCES main.cpp DEPS sslkit_core)
+sslkit_tool(ssl-vision-fuse SOURCES main.cpp DEPS sslkit_vision sslkit_io sslkit_core)

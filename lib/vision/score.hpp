@@ -1,0 +1,124 @@
+#pragma once
+// Scoring a fusion output against the simulator's truth (`ssl-evaluate vision`):
+// errors against truth interpolated at each output time, sliced by regime
+// (VISION.md §4.2), and event metrics (kick detection delay and recall,
+// chip-vs-flat classification), ID swaps and non-finite values.
+//
+// Inputs are streams of envelopes: the output holds `world` (or `tracked`)
+// payloads, the truth `truth` payloads (lib/sim). Camera seams need the
+// camera positions (from a vision log's geometry); without them that regime is
+// left out.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geom/vec.hpp"
+#include "vision/camera_geometry.hpp"
+
+namespace sslkit {
+class Envelope;
+class WorldState;
+}  // namespace sslkit
+
+namespace sslkit::vision {
+
+struct ScoreOptions {
+  double camera_rate = 75;        // camera frame rate for delays in frames [Hz]
+  double min_kick_speed = 1.0;    // kicks slower than this do not count for recall [m/s]
+  double chip_apex = 0.3;         // chips at least this high count for classification [m]
+  double chip_frames = 8;         // classification is read this many camera frames after the kick [1]
+  double near_robot = 0.2;        // ball centre within this of a robot centre: "near robot" [m]
+  double seam_width = 0.3;        // |d1 - d2| to the two nearest cameras below this: "camera seam" [m]
+  double static_speed = 0.01;     // [m/s]
+  double slide_accel = 1.0;       // truth deceleration above this: "sliding" [m/s^2]
+  double catastrophic = 0.3;      // ball errors above this are catastrophic [m]
+  double swap_dist = 0.15;        // a robot this far from its own truth but near another's: a swap [m]
+  double kick_settle = 0.0;       // ball errors within this after a true kick are left out [s]
+  CameraPositions cameras;        // for the seam regime (count() == 0: no seam regime)
+};
+
+struct ErrorStats {
+  std::uint64_t n = 0;
+  double rmse = 0, median = 0, p95 = 0, max = 0;
+  std::uint64_t catastrophic = 0;
+  std::vector<double> samples;  // kept until finish()
+  void add(double e) { samples.push_back(e); }
+  void finish(double catastrophic_limit);
+};
+
+struct KickScore {
+  double t_true = 0;
+  double speed = 0;        // [m/s] 3-D
+  double apex = 0;         // [m], 0 for flat kicks
+  bool chip = false;
+  bool detected = false;
+  double delay_frames = 0; // first output with this kick minus the true kick time [camera frames]
+  std::optional<bool> chip_at_frames;  // classification chip_frames after the kick
+  bool ever_chip = false;  // flagged chip at any time within 0.5 s
+};
+
+struct VisionScore {
+  std::map<std::string, ErrorStats> ball;   // regime -> ball position error [m]
+  ErrorStats robot_pos;                     // [m]
+  ErrorStats robot_orient;                  // [rad]
+  ErrorStats robot_vel;                     // [m/s]
+  std::uint64_t outputs = 0, truth_samples = 0;
+  std::uint64_t nan_values = 0;
+  std::uint64_t id_swaps = 0;               // swap episodes
+  std::uint64_t swap_frames = 0;
+  std::uint64_t ghost_robots = 0;           // published ids that do not exist in truth (frames)
+  std::uint64_t missing_ball = 0;           // outputs without a ball while the truth has one
+  std::vector<KickScore> kicks;
+  std::uint64_t false_kicks = 0;            // output kicks matching no true kick
+  // Summaries of `kicks`.
+  double kick_delay_median = 0, kick_delay_p95 = 0, kick_recall = 0;
+  std::uint64_t kicks_counted = 0, kicks_detected = 0;
+  std::uint64_t chips_counted = 0, chips_correct = 0;
+  std::uint64_t flats_counted = 0, flats_called_chip = 0;
+};
+
+class VisionScorer {
+ public:
+  explicit VisionScorer(ScoreOptions o) : o_(std::move(o)) {}
+  // Truth first (all of it), then the outputs in order.
+  void add_truth(const WorldState& w);
+  void add_output(const Envelope& env);
+  VisionScore finish();
+
+ private:
+  struct TruthRobot {
+    std::uint32_t key;
+    Vec2 pos, vel;
+    double orient;
+  };
+  struct Truth {
+    double t;
+    bool has_ball;
+    Vec3 ball, ball_vel;
+    std::vector<TruthRobot> robots;
+  };
+  struct OutKick {
+    double t_first;     // first output time showing it
+    double t_start;
+    std::vector<std::pair<double, bool>> chip;  // (output time, chip flag)
+  };
+  bool truth_at(double t, Truth* out, double* accel) const;
+  void find_true_kicks();
+  void score_world(const WorldState& w);
+
+  ScoreOptions o_;
+  std::vector<Truth> truth_;
+  std::vector<OutKick> out_kicks_;
+  VisionScore s_;
+  std::map<std::uint32_t, bool> swapping_;
+  bool kicks_found_ = false;
+  std::vector<double> true_kick_times_;
+};
+
+// A readable table and the JSON report.
+std::string score_table(const VisionScore& s);
+std::string score_json(const VisionScore& s);
+
+}  // namespace sslkit::vision
