@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <poll.h>
 #include <unistd.h>
 
 #include "core/error.hpp"
@@ -125,11 +126,19 @@ void SerialTransport::receive(std::vector<sslkit::RobotFeedback>& out) {
   for (;;) {
     const ssize_t r = ::read(fd_, buf, sizeof buf);
     if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) {
-      if (r < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EIO)
-        throw Error(std::string("cannot read from the base station: ") + std::strerror(errno), name_);
-      return;  // nothing more now (EIO: the other end of a pty is closed)
+    if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;  // nothing more now
+    // 0 is "no data" on a raw tty (VMIN = VTIME = 0) unless the line hung up (device
+    // unplugged, pty closed), which poll() reports as POLLHUP and read() sometimes as EIO: an
+    // error, not a reason to spin on a descriptor that stays readable.
+    bool hangup = r < 0 && errno == EIO;
+    if (r == 0) {
+      pollfd p{fd_, POLLIN, 0};
+      hangup = ::poll(&p, 1, 0) > 0 && (p.revents & POLLHUP);
+      if (!hangup) return;
     }
+    if (hangup)
+      throw Error("the base station closed the serial link (hang-up)", name_);
+    if (r < 0) throw Error(std::string("cannot read from the base station: ") + std::strerror(errno), name_);
     for (ssize_t i = 0; i < r; ++i) {
       const auto ev = rx_.push(buf[i]);
       if (ev == CobsReceiver::Event::Error) {

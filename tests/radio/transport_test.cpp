@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "grSim_Packet.pb.h"
+#include "core/error.hpp"
 #include "io/bytes.hpp"
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
@@ -180,6 +181,17 @@ TEST(RadioSerial, FeedbackFromThePtyIsDecodedAndGarbageSkipped) {
   ASSERT_EQ(out[0].wheel_speeds_size(), 4);
   EXPECT_NEAR(out[0].wheel_speeds(3), -4.0f, 1e-4);
   EXPECT_EQ(t.rx_errors(), 2u);  // the noise prefix is not valid COBS; the bit error fails the CRC
+}
+
+TEST(RadioSerial, HangUpIsAnError) {
+  int master = -1, slave = -1;
+  termios tio{};
+  cfmakeraw(&tio);
+  ASSERT_EQ(openpty(&master, &slave, nullptr, &tio, nullptr), 0);
+  SerialTransport t(slave, "pty");
+  ::close(master);
+  std::vector<sslkit::RobotFeedback> out;
+  EXPECT_THROW(t.receive(out), sslkit::Error);
 }
 
 TEST(RadioSim, GrsimPacketCarriesRobotFrameVelocitiesAndSplitKick) {
