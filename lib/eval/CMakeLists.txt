@@ -1,3 +1,13 @@
+# The built-in opponent models are compiled in from data/defense-models/*.json.
+file(GLOB SSLKIT_DEFENSE_MODEL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/defense-models/*.json)
+set(SSLKIT_BUILTIN_MODELS_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp)
+add_custom_command(OUTPUT ${SSLKIT_BUILTIN_MODELS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${SSLKIT_BUILTIN_MODELS_CPP} -DDIR=${PROJECT_SOURCE_DIR}/data/defense-models
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_models.cmake
+  DEPENDS ${SSLKIT_DEFENSE_MODEL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_models.cmake
+  COMMENT "Embedding the built-in defence models")
+
 sslkit_module(eval
-  SOURCES stats.cpp report.cpp restarts.cpp runner.cpp outputs.cpp
-  DEPS sslkit_core sslkit_geom nlohmann_json::nlohmann_json Threads::Threads)
+  SOURCES stats.cpp report.cpp restarts.cpp runner.cpp outputs.cpp defense_model.cpp model_defender.cpp kick_sim.cpp batch.cpp
+          ${SSLKIT_BUILTIN_MODELS_CPP}
+  DEPS sslkit_core sslkit_geom sslkit_plan sslkit_sim nlohmann_json::nlohmann_json Threads::Threads)

@@ -37,11 +37,13 @@ struct Policy {
 // An opponent defence model as loaded from JSON: the name it is reported
 // under, the file it came from and its parsed content. `hash` fingerprints the
 // content so reports of different model versions never merge.
+struct DefenseModel;  // eval/defense_model.hpp
 struct OpponentModel {
   std::string name;
   std::string source;       // file path, or "builtin:NAME"
   nlohmann::json content;   // the whole model document
   std::string hash;         // 16 hex digits (FNV-1a 64 of the canonical JSON)
+  std::shared_ptr<const DefenseModel> model;  // parsed (set by load_opponents)
 };
 std::string content_hash(const nlohmann::json& j);
 

@@ -1,14 +1,63 @@
-// ssl-evaluate run: evaluate free kicks in batch. Not built yet: it says so and exits 2.
+// ssl-evaluate run: play N free kicks per opponent defence model and policy, report score rates.
+#include <iostream>
+
 #include "commands.hpp"
 #include "core/cli.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "eval/batch.hpp"
+#include "eval/outputs.hpp"
 
 namespace sslkit::evaluate {
 
 Command add_run(CLI::App& parent) {
+  struct Options {
+    eval::BatchOptions batch;
+    eval::ReportOutputs out;
+  };
+  auto opt = std::make_shared<Options>();
   Command c;
-  c.app = parent.add_subcommand("run", "evaluate free kicks in batch (not implemented yet)");
-  c.app->allow_extras();
-  c.run = [] { return sslkit::not_implemented("ssl-evaluate run"); };
+  c.app = parent.add_subcommand("run", "play free kicks in batch against opponent defence models");
+  auto& b = opt->batch;
+  c.app->add_option("--opponents", b.opponents,
+                    "Defence models: files, directories of *.json, 'builtin' or 'builtin:NAME' "
+                    "(default: the five built-in models)")
+      ->type_name("DIR|FILE...");
+  c.app->add_option("--kicks", b.kicks, "Free kicks per opponent and policy")->check(CLI::Range(1u, 10000000u))
+      ->capture_default_str();
+  c.app->add_option("--policy", b.policies,
+                    "Comma-separated: planner, primitive, random, fixed:ROUTINE (side by side)")
+      ->capture_default_str();
+  c.app->add_option("--initial-action", b.initial_action,
+                    "Per-opponent initial actions (JSON); adds the policy planner+initial")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  c.app->add_option("--seed", b.seed, "Seed of every random choice")->capture_default_str();
+  c.app->add_option("--rules", b.rules, "Rule set: 2017, div-a, div-b")->capture_default_str();
+  c.app->add_option("--restarts", b.restarts, "Restart-position distribution (JSON; default: a realistic mix)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  c.app->add_option("--routines", b.routines, "Routine book for the planner (default: the built-in one)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
+  c.app->add_flag("--fast", b.fast, "Truth -> planner -> physics (skip camera model, fusion and radio codec)");
+  c.app->add_option("--threads", b.threads, "Worker threads (0: all cores); results do not depend on it")
+      ->capture_default_str();
+  c.app->add_option("--shard", b.shard, "Play only shard K of N (kick indices i with i % N == K-1); see merge")
+      ->type_name("K/N");
+  opt->out.add_options(*c.app);
+  c.app->add_flag_callback("--progress", [] { sslkit::Progress::force(true); }, "Show progress even when stderr is not a terminal");
+  c.app->add_flag_callback("--no-progress", [] { sslkit::Progress::force(false); }, "Never show progress");
+  c.app->footer(
+      "Examples:\n"
+      "  ssl-evaluate run --fast --kicks 200 --policy primitive,planner --json report.json --svg report.svg\n"
+      "  ssl-evaluate run --opponents data/defense-models/zonal.json --kicks 1000 --min-rate planner=0.2\n"
+      "  ssl-evaluate run --shard 2/8 --seed 7 --json part2.json -q   # then: ssl-evaluate merge part*.json\n");
+  c.run = [opt] {
+    opt->out.thresholds();  // usage errors before any work
+    eval::Report r = eval::run_evaluation(opt->batch);
+    return opt->out.emit(r, std::cout);
+  };
   return c;
 }
 

@@ -1,0 +1,136 @@
+#include "eval/kick_sim.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "eval/defense_model.hpp"
+#include "eval/model_defender.hpp"
+
+namespace sslkit::eval {
+
+KickResult classify(sim::Outcome o, const KickTrace& tr) {
+  KickResult r;
+  if (tr.shot) r.shot_origin = tr.shot_origin;
+  if (tr.too_fast) {
+    r.outcome = Outcome::kRuleViolation;
+    return r;
+  }
+  switch (o) {
+    case sim::Outcome::kGoal: r.outcome = Outcome::kGoal; break;
+    case sim::Outcome::kInvalidGoal:
+    case sim::Outcome::kDoubleTouch: r.outcome = Outcome::kRuleViolation; break;
+    case sim::Outcome::kBallOut:
+      r.outcome = tr.shot && tr.since_shot_defender_touch ? Outcome::kSaved : Outcome::kOut;
+      break;
+    case sim::Outcome::kPossessionLost:
+    case sim::Outcome::kOwnGoal:  // the defence scored in our goal: it had won the ball
+      r.outcome = tr.shot ? Outcome::kSaved : Outcome::kIntercepted;
+      break;
+    case sim::Outcome::kNone:
+    case sim::Outcome::kTimeout:
+    case sim::Outcome::kPlacementFailed: r.outcome = Outcome::kTimeout; break;
+  }
+  return r;
+}
+
+void trace_step(const sim::World& w, double max_ball_speed, KickTrace& tr) {
+  const Field& f = w.field();
+  for (const auto& e : w.events()) {
+    if (e.team != sim::TeamColor::kBlue) {
+      if (e.type == sim::EventType::kTouch || e.type == sim::EventType::kCapture || e.type == sim::EventType::kKick)
+        if (tr.shot) tr.since_shot_defender_touch = true;
+      continue;
+    }
+    if (e.type == sim::EventType::kCapture || e.type == sim::EventType::kTouch) {
+      // Our robot has the ball again: a later loss is not a save of that shot.
+      if (tr.shot && e.type == sim::EventType::kCapture) tr.shot = false, tr.since_shot_defender_touch = false;
+      continue;
+    }
+    if (e.type != sim::EventType::kKick) continue;
+    if (e.vel.norm() > max_ball_speed + 0.01) tr.too_fast = true;
+    Vec2 v = e.vel.head<2>();
+    Vec2 p = e.pos.head<2>();
+    bool shot = false;
+    if (v.x() > 1e-3) {
+      double s = (f.half_length() - p.x()) / v.x();
+      double y = p.y() + v.y() * s;
+      shot = std::abs(y) <= f.goal_width / 2 + 0.05;
+    }
+    tr.shot = shot;
+    tr.since_shot_defender_touch = false;
+    if (shot) tr.shot_origin = p;
+  }
+}
+
+sim::Controller primitive_attacker() { return sim::make_attacker(); }
+
+namespace {
+
+class PhysicsKick : public KickSimulator {
+ public:
+  PhysicsKick(const BatchConfig& cfg, const KickSimSettings& s) : cfg_(cfg), s_(s) {}
+
+  KickResult play(const KickSetup& k) override {
+    const DefenseModel& model = defense_model_of(*k.opponent);
+    sim::EpisodeConfig ec;
+    ec.world.rules = cfg_.rules;
+    ec.world.robot_yellow = defender_spec(model);
+    ec.world.cap_kick_to_rules = false;  // exceeding the limit must show as a violation
+    ec.referee.rules = cfg_.rules;
+    ec.referee.kicking_team = sim::TeamColor::kBlue;
+    ec.referee.blue_on_positive_half = false;  // blue attacks +x: the attack frame is the field frame
+    ec.referee.stop_duration = s_.stop_duration;
+    ec.referee.episode_timeout = cfg_.rules.free_kick_time + s_.play_time;
+    ec.referee.blue_name = "sslkit";
+    ec.referee.yellow_name = model.name;
+    ec.control_period = s_.control_period;
+    ec.max_duration = s_.stop_duration + ec.referee.episode_timeout + 1.0;
+
+    // Placement: both teams from lib/sim's free-kick set-up (scene seed: the same
+    // for every policy); the defenders then stand on their model's slots.
+    Rng scene(k.scene_seed);
+    const std::uint64_t defence_seed = scene.next();
+    auto attacker = std::make_shared<sim::Controller>();
+    sim::Episode run(ec,
+                     [attacker](const sim::World& w, const sim::RefereeModel& r, sim::TeamColor t, sim::TeamCommands& c) {
+                       (*attacker)(w, r, t, c);
+                     },
+                     make_model_defender(k.opponent->model, defence_seed));
+    sim::FreeKickSetup fs;
+    fs.kicking = sim::TeamColor::kBlue;
+    fs.ball = k.restart;
+    fs.attackers = cfg_.rules.robots_per_team;
+    fs.defenders = cfg_.rules.robots_per_team;
+    sim::setup_free_kick(run.world(), run.referee(), fs, scene);
+    place_defenders(run.world(), run.referee(), sim::TeamColor::kYellow, k.opponent->model, defence_seed);
+    if (s_.attacker) {
+      *attacker = s_.attacker(k, run.world());
+    } else if (k.policy->kind == Policy::Kind::kPrimitive) {
+      *attacker = primitive_attacker();
+    } else {
+      throw UsageError("policy '" + k.policy->name() +
+                       "' needs the planner controller from lib/plan, which this build does not have yet");
+    }
+    KickTrace trace;
+    const double cap = cfg_.rules.max_ball_speed;
+    run.on_step = [&](const sim::World& w, const sim::RefereeModel&) { trace_step(w, cap, trace); };
+    sim::EpisodeResult res = run.run();
+    return classify(res.outcome, trace);
+  }
+
+ private:
+  const BatchConfig& cfg_;
+  KickSimSettings s_;
+};
+
+}  // namespace
+
+SimulatorFactory make_kick_simulator(const BatchConfig& config, KickSimSettings settings) {
+  if (settings.full_chain)
+    throw UsageError("the full chain (camera model -> fusion -> planner -> radio codec -> physics) is not "
+                     "wired in this build yet; use --fast");
+  return [&config, settings] { return std::make_unique<PhysicsKick>(config, settings); };
+}
+
+}  // namespace sslkit::eval

@@ -1,0 +1,59 @@
+#pragma once
+// One free kick of the batch in the physics simulator (lib/sim): our team (blue,
+// attacking +x) takes a direct free kick from the sampled restart, the opponent
+// defends with its DefenseModel (model_defender.hpp), lib/sim's referee model
+// ends the episode, and the result is classified into the report's outcomes:
+//   goal            a valid goal
+//   saved           the defence won the ball (or deflected it out) after a shot
+//   intercepted     the defence won the ball before any shot
+//   out             the ball left the field (no defender touch after a shot)
+//   timeout         nothing decisive before the referee's episode timeout
+//   rule_violation  double touch, invalid (chipped) goal, or any kick of ours
+//                   faster than the rule set's ball speed limit (kick speeds are
+//                   NOT capped by the simulator: breaking the limit is ours to avoid)
+// A shot is a kick of ours whose straight line crosses the goal line between the
+// posts (+5 cm); its origin is the kick position.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "eval/runner.hpp"
+#include "sim/controllers.hpp"
+#include "sim/episode.hpp"
+
+namespace sslkit::eval {
+
+// Makes our team's controller for one kick of `policy`; `world` is already set
+// up (robots placed, ball at the restart).
+using AttackerFactory =
+    std::function<sim::Controller(const KickSetup& kick, const sim::World& world)>;
+
+struct KickSimSettings {
+  bool full_chain = false;       // camera model -> fusion -> planner -> radio codec -> physics
+  double stop_duration = 2.0;    // [s] STOP before the free-kick command (set-up time)
+  double play_time = 6.0;        // [s] after the free-kick deadline before a timeout
+  double control_period = 0.01;  // [s]
+  // Our team's controller per policy. Empty: only "primitive" is available
+  // (lib/sim's scripted attacker: shoot if the lane is clear, else pass, receive, shoot).
+  AttackerFactory attacker;
+};
+
+// The outcome split from a finished episode and the kicks recorded during it.
+struct KickTrace {
+  bool shot = false;                 // a shot has been taken
+  bool since_shot_defender_touch = false;
+  bool too_fast = false;             // a kick of ours broke the speed limit
+  Vec2 shot_origin = Vec2::Zero();
+};
+KickResult classify(sim::Outcome o, const KickTrace& trace);
+
+// Watches world events after each step and fills the trace (our team = blue).
+void trace_step(const sim::World& w, double max_ball_speed, KickTrace& trace);
+
+// The factory the runner uses for --fast (truth) mode.
+SimulatorFactory make_kick_simulator(const BatchConfig& config, KickSimSettings settings);
+
+// The primitive routine (SRC's baseline): lib/sim's scripted attacker.
+sim::Controller primitive_attacker();
+
+}  // namespace sslkit::eval
