@@ -1,14 +1,81 @@
-// ssl-evaluate serve: run a live simulator on loopback. Not built yet: it says so and exits 2.
+// ssl-evaluate serve: a live simulator on loopback speaking grSim's UDP protocols
+// (vision, referee, grSim commands, the SSL simulation protocol). Logic: lib/sim/server.
+#include <memory>
+#include <sstream>
+
 #include "commands.hpp"
 #include "core/cli.hpp"
+#include "core/diag.hpp"
+#include "core/signals.hpp"
+#include "sim/server.hpp"
 
 namespace sslkit::evaluate {
 
+namespace {
+struct ServeArgs {
+  sim::ServerOptions opt;
+  bool realtime = false;
+  bool no_referee = false;
+  bool verbose = false;
+};
+}  // namespace
+
 Command add_serve(CLI::App& parent) {
+  auto a = std::make_shared<ServeArgs>();
   Command c;
-  c.app = parent.add_subcommand("serve", "run a live simulator on loopback (not implemented yet)");
-  c.app->allow_extras();
-  c.run = [] { return sslkit::not_implemented("ssl-evaluate serve"); };
+  c.app = parent.add_subcommand("serve", "run a live simulator on loopback (grSim's UDP protocols)");
+  auto* app = c.app;
+  app->footer(
+      "Vision goes out as SSL_WrapperPacket (grSim's 224.5.23.2:10020 by default), the referee as\n"
+      "Referee (STOP, then FORCE_START). Commands come in as grSim_Packet on 20011 (Robots_Status\n"
+      "answers go to the sender's address, ports 30011/30012) and as the SSL simulation protocol\n"
+      "(SimulatorCommand on 10300, RobotControl on 10301 blue / 10302 yellow, with responses).\n"
+      "Multicast is sent on 127.0.0.1 with TTL 0 unless an address says ?iface=.");
+  auto& o = a->opt;
+  app->add_option("--vision", o.vision, "vision output endpoint (udp://GROUP_OR_HOST:PORT)")->capture_default_str();
+  app->add_option("--referee", o.referee, "referee output endpoint")->capture_default_str();
+  app->add_flag("--no-referee", a->no_referee, "send no referee messages");
+  app->add_option("--grsim-port", o.grsim, "grSim command input endpoint")->capture_default_str();
+  app->add_option("--control-port", o.control, "simulation protocol control input")->capture_default_str();
+  app->add_option("--blue-port", o.blue, "simulation protocol blue robot control input")->capture_default_str();
+  app->add_option("--yellow-port", o.yellow, "simulation protocol yellow robot control input")->capture_default_str();
+  app->add_option("--status-port-blue", o.status_port_blue, "Robots_Status reply port, blue")->capture_default_str();
+  app->add_option("--status-port-yellow", o.status_port_yellow, "Robots_Status reply port, yellow")->capture_default_str();
+  app->add_option("--speed", o.speed, "simulated seconds per wall-clock second (0: as fast as possible)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  app->add_flag("--realtime", a->realtime, "same as --speed 1");
+  app->add_option("--duration", o.duration, "simulated seconds to run (0: until interrupted)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--rules", o.rules, "rule set and field: 2017, div-a, div-b")
+      ->check(CLI::IsMember({"2017", "div-a", "div-b"}))
+      ->capture_default_str();
+  app->add_option("--robots", o.robots_per_team, "robots per team (default: the rule set's)")->check(CLI::Range(0, 16));
+  app->add_option("--seed", o.seed, "seed for the camera model")->capture_default_str();
+  app->add_option("--cameras", o.camera.count, "number of cameras")->check(CLI::Range(1, 16))->capture_default_str();
+  app->add_option("--rate", o.camera.rate, "frame rate per camera [Hz]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  app->add_option("--noise", o.camera.sigma_ball, "ball position noise sigma [m]")->check(CLI::NonNegativeNumber);
+  app->add_option("--miss", o.camera.miss_ball, "probability a visible ball is missed per frame")->check(CLI::Range(0.0, 1.0));
+  app->add_option("--ghost", o.camera.ghost_ball, "probability of a false ball per frame")->check(CLI::Range(0.0, 1.0));
+  app->add_flag("-v,--verbose", a->verbose, "print packet counts at the end");
+  c.run = [a] {
+    sim::ServerOptions opt = a->opt;
+    if (a->realtime) opt.speed = 1.0;
+    if (a->no_referee) opt.referee.clear();
+    install_signal_handlers();
+    sim::Server server(opt);
+    server.run();
+    if (a->verbose) {
+      auto s = server.stats();
+      std::ostringstream line;
+      line << s.steps << " steps, " << s.vision_sent << " vision frames, " << s.referee_sent << " referee messages, "
+           << s.grsim_packets << " grSim packets, " << s.control_packets << " control, " << s.robot_control_packets
+           << " robot control, " << s.bad_packets << " bad";
+      note(line.str());
+    }
+    return 0;
+  };
   return c;
 }
 
