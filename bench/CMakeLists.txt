@@ -19,3 +19,5 @@ add_dependencies(radio_latency ssl-radio)
 # lib/io: log record reading, envelope JSON / binary conversion, each with a baseline.
 sslkit_bench(bench_io SOURCES io_bench.cpp DEPS sslkit_io)
 sslkit_bench(bench_logcut SOURCES logcut_bench.cpp DEPS sslkit_logcut)
+# ssl-vision-fuse: camera frames per second and per-frame latency through lib/vision.
+sslkit_bench(bench_vision SOURCES vision_bench.cpp DEPS sslkit_vision sslkit_sim)

@@ -243,6 +243,24 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
     end_kick();
   }
 
+  // The primary has been gone for a while but another established ball is in
+  // plain view (away from any robot): the ball was moved (placement, a new
+  // scenario) and that is it now.
+  if (has_primary_ && t - primary_seen_ > p_.switch_after) {
+    for (const auto& a : assoc_) {
+      const BallHypothesis* h = tr.find(a.uid);
+      if (!h || h->updates < static_cast<std::uint32_t>(p_.switch_updates)) continue;
+      bool at_robot = false;
+      for (const auto& r : robots)
+        at_robot = at_robot || (r.state.pos - a.raw).norm() < p_.robot_radius + p_.ball_radius + p_.contact_margin;
+      if (at_robot) continue;
+      has_primary_ = false;
+      attached_ = false;
+      for (auto& pu : primary_uid_) pu.second = 0;
+      break;
+    }
+  }
+
   const BallAssociation* pick = nullptr;
   if (has_primary_) {
     Vec2 e = *expected(t, f.camera);

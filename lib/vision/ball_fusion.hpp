@@ -34,6 +34,8 @@ struct BallFusionParams {
   double search_speed = 15.0;      // ... growing at this speed while unseen [m/s]
   double search_max = 2.0;         // ... up to this [m]
   double merge_window = 0.05;      // camera hypotheses older than the newest by this are left out [s]
+  double switch_after = 0.15;      // primary unseen this long: an established ball elsewhere replaces it [s]
+  int switch_updates = 10;         // ... if it has at least this many detections [1]
   double lost_after = 1.0;         // no ball published after this unseen (unless hidden at a robot) [s]
   double occlusion_delay = 0.05;   // unseen this long next to a robot: attached to it [s]
   double contact_margin = 0.04;    // ball-to-hull gap still counted as contact [m]

@@ -117,6 +117,14 @@ void VisionScorer::find_true_kicks() {
     const Truth& a = truth_[i - 1];
     const Truth& b = truth_[i];
     if (!a.has_ball || !b.has_ball) continue;
+    const double dt = b.t - a.t;
+    // Faster than any kick: the ball was placed.
+    if ((b.ball - a.ball).norm() > 0.05 + 10 * dt) teleports_.push_back(b.t);
+  }
+  for (std::size_t i = 1; i < truth_.size(); ++i) {
+    const Truth& a = truth_[i - 1];
+    const Truth& b = truth_[i];
+    if (!a.has_ball || !b.has_ball) continue;
     const double va = a.ball_vel.norm(), vb = b.ball_vel.norm();
     if (vb < va + 0.5) continue;
     // A kick comes from a robot: the ball was next to one.
@@ -173,6 +181,9 @@ void VisionScorer::score_world(const WorldState& w) {
       const Vec3 p(b.pos().x(), b.pos().y(), b.pos().z());
       bool settle = false;
       for (double tk : true_kick_times_) settle = settle || (t >= tk && t < tk + o_.kick_settle);
+      // The simulator moved the ball by hand (a scenario reset): not a tracking error.
+      for (double tj : teleports_) settle = settle || (t >= tj - 0.01 && t < tj + o_.teleport_settle);
+      if (settle) ++s_.teleport_excluded;
       double near = 1e9;
       for (const auto& r : tr.robots) near = std::min(near, (r.pos - tr.ball.head<2>()).norm());
       std::string regime;
@@ -301,7 +312,8 @@ std::string score_table(const VisionScore& s) {
                   static_cast<unsigned long long>(e.catastrophic));
     o << line;
   }
-  o << "  outputs without a ball while the truth has one: " << s.missing_ball << "\n\n";
+  o << "  outputs without a ball while the truth has one: " << s.missing_ball
+    << "; samples left out after the simulator placed the ball: " << s.teleport_excluded << "\n\n";
   char line[300];
   std::snprintf(line, sizeof line,
                 "robots: n %llu, position rmse %.2f mm (median %.2f, p95 %.2f, max %.1f), orientation rmse %.2f mrad, "
@@ -337,6 +349,7 @@ std::string score_json(const VisionScore& s) {
   j["non_finite"] = s.nan_values;
   for (const auto& [name, e] : s.ball) j["ball"][name] = err(e);
   j["missing_ball"] = s.missing_ball;
+  j["teleport_excluded"] = s.teleport_excluded;
   j["robot"] = {{"position", err(s.robot_pos)},      {"orientation", err(s.robot_orient)},
                 {"velocity", err(s.robot_vel)},      {"id_swaps", s.id_swaps},
                 {"swap_frames", s.swap_frames},      {"ghost_frames", s.ghost_robots}};

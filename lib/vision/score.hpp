@@ -36,6 +36,7 @@ struct ScoreOptions {
   double catastrophic = 0.3;      // ball errors above this are catastrophic [m]
   double swap_dist = 0.15;        // a robot this far from its own truth but near another's: a swap [m]
   double kick_settle = 0.0;       // ball errors within this after a true kick are left out [s]
+  double teleport_settle = 0.3;   // ... and within this after the simulator placed the ball [s]
   CameraPositions cameras;        // for the seam regime (count() == 0: no seam regime)
 };
 
@@ -70,6 +71,7 @@ struct VisionScore {
   std::uint64_t swap_frames = 0;
   std::uint64_t ghost_robots = 0;           // published ids that do not exist in truth (frames)
   std::uint64_t missing_ball = 0;           // outputs without a ball while the truth has one
+  std::uint64_t teleport_excluded = 0;      // ball samples left out after the simulator placed the ball
   std::vector<KickScore> kicks;
   std::uint64_t false_kicks = 0;            // output kicks matching no true kick
   // Summaries of `kicks`.
@@ -115,6 +117,7 @@ class VisionScorer {
   std::map<std::uint32_t, bool> swapping_;
   bool kicks_found_ = false;
   std::vector<double> true_kick_times_;
+  std::vector<double> teleports_;
 };
 
 // A readable table and the JSON report.
