@@ -108,7 +108,7 @@ void FreeKickDomain::prepare(const FkState& s0, int goalie, const std::vector<in
   Zone zone = classify_zone(s0.ball, f);
   for (std::size_t k = 0; k < book_.routines.size() && ctx_.size() < 1023; ++k) {
     const Routine& r = book_.routines[k];
-    if (r.zone != zone || !opp_.allowed(r)) continue;
+    if ((opt_.match_zone && r.zone != zone) || !opp_.allowed(r)) continue;
     if (only && std::find(only->begin(), only->end(), static_cast<int>(k)) == only->end()) continue;
     RoutineContext c;
     c.routine = static_cast<int>(k);
@@ -363,6 +363,13 @@ bool FreeKickDomain::active(const Action& a, const FkState& s) const {
   switch (a.task) {
     case kFreeKick: return true;
     case kRoutine: return s.end == End::kNone && s.holder >= 0;
+    case kPosition: {
+      // Nothing left to wait for: the formation stands (within formation_wait seconds).
+      double rem = 0;
+      slowest_teammate(ctx_of(a.param), s, &rem);
+      if (rem < opt_.formation_wait) return false;
+      return violation(a, s) == Violation::kNone;
+    }
     case kShoot:
       if (!s.in_play && !routine_of(ctx_of(a.param)).shoot) return false;
       if ((Vec2(rules_.rules().field.half_length(), 0) - s.ball).norm() > opt_.max_shot_distance) return false;
@@ -394,6 +401,11 @@ bool FreeKickDomain::terminal(const Action& a, const FkState& s) const {
 double FreeKickDomain::reward(const Action& a, const FkState& s) const {
   // A primitive that breaks a rule is never taken.
   if (violation(a, s) != Violation::kNone) return kNegInf;
+  if (a.task == kDash && owner_of(a.param) == kFormation) {
+    double rem = 0;
+    slowest_teammate(ctx_of(a.param), s, &rem);
+    return opp_.rewards.step + opp_.rewards.wait * rem;
+  }
   return opp_.rewards.step;
 }
 

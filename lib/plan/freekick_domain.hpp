@@ -59,6 +59,8 @@ struct SearchOptions {
   double turn_settle = 0.1;         // [s] added to every turn
   double aim_tolerance = 0.05;      // [rad]
   int depth_routine = 2;            // D[Routine]: kicker action, receiver action, then heuristic
+  double formation_wait = 0.25;     // [s] waiting for less than this is not offered (formation stands)
+  bool match_zone = true;           // only routines of the kick's zone (false: all, for benchmarks)
 };
 
 // One routine resolved for the current kick: which robot plays which role, where it goes.

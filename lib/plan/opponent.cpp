@@ -129,6 +129,7 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
     x.loose = num(r, "loose", x.loose, w);
     x.saved = num(r, "saved", x.saved, w);
     x.timeout = num(r, "timeout", x.timeout, w);
+    x.wait = num(r, "wait", x.wait, w);
   }
   return c;
 }

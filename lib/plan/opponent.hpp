@@ -32,6 +32,7 @@ struct Rewards {
   double loose = -20;
   double saved = -10;         // shot saved or blocked
   double timeout = -200;      // the restart deadline passed
+  double wait = -20;          // per second spent waiting for the formation (the defence sets up too)
 };
 
 struct OpponentConfig {

@@ -113,16 +113,16 @@ double opponents_race(const FkState& s, const std::array<Sample, 32>& smp, int m
 }  // namespace
 
 double flat_speed_for(double dist, double arrive_speed, double max_speed, const BallParams& prm) {
-  // Bisection on the kick speed: the speed left after `dist` grows with the kick speed.
-  double lo = 0.5, hi = max_speed;
-  for (int it = 0; it < 30; ++it) {
-    double mid = 0.5 * (lo + hi);
-    FlatBall b = FlatBall::kicked(Vec2::Zero(), Vec2(mid, 0), prm);
-    double t = b.time_at_distance(dist);
-    double v = std::isfinite(t) ? b.speed_at(t) : -1.0;
-    (v < arrive_speed ? lo : hi) = mid;
-  }
-  return std::min(hi, max_speed);
+  // Closed-form inverse of the two-phase model (lib/model's FlatBall): sliding at |acc_slide|
+  // until k_switch * v0, then rolling at |acc_roll|.
+  const double as = std::abs(prm.acc_slide), ar = std::abs(prm.acc_roll), k = prm.k_switch;
+  dist = std::max(0.0, dist);
+  arrive_speed = std::max(0.0, arrive_speed);
+  // Arrival while rolling: d = v0^2 [(1 - k^2) / (2 as) + k^2 / (2 ar)] - va^2 / (2 ar).
+  double v0 = std::sqrt((dist + arrive_speed * arrive_speed / (2 * ar)) / ((1 - k * k) / (2 * as) + k * k / (2 * ar)));
+  // Arrival still sliding: d = (v0^2 - va^2) / (2 as).
+  if (arrive_speed > k * v0) v0 = std::sqrt(arrive_speed * arrive_speed + 2 * as * dist);
+  return std::min(v0, max_speed);
 }
 
 double chip_speed_for(double dist, double elevation) {

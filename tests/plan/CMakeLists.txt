@@ -1,1 +1,2 @@
-sslkit_test(test_plan SOURCES maxq_test.cpp freekick_test.cpp skills_test.cpp defense_test.cpp DEPS sslkit_plan)
+sslkit_test(test_plan SOURCES maxq_test.cpp freekick_test.cpp skills_test.cpp defense_test.cpp controller_test.cpp
+            DEPS sslkit_plan)

@@ -344,3 +344,16 @@ TEST(PlanFreeKick, InterceptionRiskChangesTheChoice) {
 }
 
 }  // namespace
+
+namespace {
+TEST(PlanRace, FlatSpeedInvertsTheBallModel) {
+  BallParams prm;
+  for (double d : {0.5, 2.0, 4.0, 7.0})
+    for (double va : {0.5, 1.5, 3.0}) {
+      double v0 = flat_speed_for(d, va, 100, prm);
+      FlatBall b = FlatBall::kicked(Vec2::Zero(), Vec2(v0, 0), prm);
+      EXPECT_NEAR(b.speed_at(b.time_at_distance(d)), va, 1e-6) << d << " " << va;
+    }
+  EXPECT_DOUBLE_EQ(flat_speed_for(8.0, 6.0, 6.5, prm), 6.5);  // capped
+}
+}  // namespace
