@@ -70,17 +70,24 @@ void Cutter::on_command(std::int64_t t, int command) {
   while (!buffer_.empty()) {
     Buffered& b = buffer_.front();
     decide(b.item, b.flag && covered(b.item.rec.t_ns));
-    buffer_bytes_ -= b.item.rec.payload.size();
-    spare_.push_back(std::move(b));
+    recycle(b);
     buffer_.pop_front();
   }
+}
+
+// Memory an entry holds: what the cap counts, so it bounds the real footprint.
+std::size_t Cutter::footprint(const Buffered& b) { return sizeof(Buffered) + b.item.rec.payload.capacity(); }
+
+void Cutter::recycle(Buffered& b) {
+  buffer_bytes_ -= footprint(b);
+  // A few spares keep the steady state free of allocations; more would only hold memory.
+  if (spare_.size() < kMaxSpares) spare_.push_back(std::move(b));
 }
 
 void Cutter::evict_front() {
   Buffered& b = buffer_.front();
   decide(b.item, false);
-  buffer_bytes_ -= b.item.rec.payload.size();
-  spare_.push_back(std::move(b));
+  recycle(b);
   buffer_.pop_front();
 }
 
@@ -118,7 +125,7 @@ void Cutter::push(Item& item) {
     }
     std::swap(b.item, item);
     b.flag = flag;
-    buffer_bytes_ += b.item.rec.payload.size();
+    buffer_bytes_ += footprint(b);
     buffer_.push_back(std::move(b));
     while (buffer_bytes_ > o_.lookbehind_cap_bytes && !buffer_.empty()) {
       if (!stats_.lookbehind_truncated)

@@ -40,7 +40,8 @@ struct CutOptions {
   std::vector<std::uint32_t> cameras;       // --camera (empty: any)
   std::string team;                         // --team (empty: none)
   bool split = false;                       // --split: each segment is its own output
-  // Bound on the --before look-behind buffer (payload bytes); older items are
+  // Bound on the --before look-behind buffer (bytes held, payload buffers
+  // included); older items are
   // dropped from it with a warning. Keeps peak memory flat on any input.
   std::size_t lookbehind_cap_bytes = 16u << 20;
   // Items later than --to by this much end the reading (logs are in receive order,
@@ -107,6 +108,9 @@ class Cutter {
   void decide(Item& item, bool active);
   void emit(const Item& item);
   void evict_front();
+  static std::size_t footprint(const Buffered& b);
+  void recycle(Buffered& b);
+  static constexpr std::size_t kMaxSpares = 2048;
   GeometrySlot* geometry_slot(const Item& item);  // null unless a geometry packet
   bool passes_record_filters(const Item& item) const;
 
