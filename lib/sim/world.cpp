@@ -56,6 +56,8 @@ inline void approach(Vec2& v, const Vec2& target, double limit) {
 
 // [m] robot pairs further apart than this (plus their radii) along x are not measured.
 constexpr double kGapHorizon = 0.5;
+// [m] robot pairs with a gap below this are checked at every step, the rest less often.
+constexpr double kNearGap = 0.03;
 
 struct Segment {
   Vec2 a, b;
@@ -76,6 +78,7 @@ World::World(WorldConfig cfg) : cfg_(std::move(cfg)), t_(cfg_.start_time) {
   for (auto& team : index_) team.fill(-1);
   robots_.reserve(2 * kMaxRobotsPerTeam);
   sorted_.reserve(2 * kMaxRobotsPerTeam);
+  near_.reserve(64);
   events_.reserve(64);
   max_radius_ = std::max(cfg_.robot_blue.radius, cfg_.robot_yellow.radius);
   max_speed_ = std::max(cfg_.robot_blue.vel_max, cfg_.robot_yellow.vel_max);
@@ -249,27 +252,66 @@ void World::rotate_robot(SimRobot& r, double delta) {
   r.orientation += delta;
   if (r.orientation > kPi) r.orientation -= 2 * kPi;
   if (r.orientation <= -kPi) r.orientation += 2 * kPi;
-  if (std::abs(delta) > 0.05) {
+  if (std::abs(delta) > 0.05) [[unlikely]] {
     r.cos_o = std::cos(r.orientation);
     r.sin_o = std::sin(r.orientation);
     return;
   }
   // Small step (|delta| <= 20 rad/s x 1 ms typically): rotate the cached heading by a
-  // Taylor polynomial (error < 1e-12) instead of calling sin/cos, the hot spot otherwise;
-  // one Newton step keeps it a unit vector.
+  // Taylor polynomial (angle error < 3e-11 per step) instead of calling sin/cos, the hot
+  // spot otherwise; the first-order renormalisation keeps it a unit vector.
   double d2 = delta * delta;
-  double cd = 1 - d2 * (0.5 - d2 * (1.0 / 24 - d2 / 720));
-  double sd = delta * (1 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 / 5040)));
+  double cd = 1 - 0.5 * d2 + d2 * d2 * (1.0 / 24);
+  double sd = delta * (1 - d2 * (1.0 / 6));
   double c = r.cos_o * cd - r.sin_o * sd, s = r.sin_o * cd + r.cos_o * sd;
   double k = 1.5 - 0.5 * (c * c + s * s);
   r.cos_o = c * k;
   r.sin_o = s * k;
 }
 
+bool World::resolve_pair(int ia, int ib, bool report) {
+  SimRobot& a = robots_[ia];
+  SimRobot& b = robots_[ib];
+  double dx = b.pos.x() - a.pos.x(), dy = b.pos.y() - a.pos.y();
+  double rr = a.spec->radius + b.spec->radius;
+  double d2 = dx * dx + dy * dy;
+  if (d2 >= rr * rr) return false;
+  double d = std::sqrt(d2);
+  Vec2 n = d > 1e-9 ? Vec2(dx / d, dy / d) : Vec2(1, 0);
+  double push = 0.5 * (rr - d);
+  a.pos -= n * push;
+  b.pos += n * push;
+  // Perfectly inelastic along the normal: equal masses share the approach speed.
+  double vn = (b.vel - a.vel).dot(n);
+  if (vn < 0) {
+    a.vel += n * (0.5 * vn);
+    b.vel -= n * (0.5 * vn);
+  }
+  if (report && events_.size() < events_.capacity()) {
+    WorldEvent e;
+    e.type = EventType::kRobotCollision;
+    e.t = t_;
+    e.robot = ia;
+    e.other = ib;
+    e.team = a.team;
+    e.robot_id = a.id;
+    e.pos = Vec3(a.pos.x() + n.x() * a.spec->radius, a.pos.y() + n.y() * a.spec->radius, 0);
+    events_.push_back(e);
+  }
+  return true;
+}
+
 void World::collide_robots() {
-  // Conservative skipping: after a check, no two robots can touch before the smallest
-  // gap has been closed at twice the highest possible speed.
-  if (steps_ < next_collision_check_) return;
+  // Pairs closer than kNearGap are checked every step; all others only when the
+  // smallest of their gaps could have been closed at twice the highest possible speed.
+  if (steps_ < next_collision_check_) {
+    for (int pass = 0; pass < 2; ++pass) {
+      bool any = false;
+      for (const auto& [ia, ib] : near_) any |= resolve_pair(ia, ib, pass == 0);
+      if (!any) break;
+    }
+    return;
+  }
   // Sweep and prune along x: the list stays nearly sorted, so insertion sort is O(n).
   for (std::size_t i = 1; i < sorted_.size(); ++i) {
     int v = sorted_[i];
@@ -285,56 +327,36 @@ void World::collide_robots() {
   // Speeds never exceed max_speed_: commands are clamped to vel_max and inelastic
   // contacts only share speed (teleports raise the bound and force a check).
   const double vmax = max_speed_;
-  double min_d2 = kInf;
+  const double near2 = (reach + kNearGap) * (reach + kNearGap);
+  double min_d2 = kInf;  // smallest squared distance among the pairs that are not near
+  near_.clear();
   // Two passes settle chains of three robots; each pass leaves every pair it saw touching.
   for (int pass = 0; pass < 2; ++pass) {
     bool any = false;
     for (std::size_t i = 0; i < sorted_.size(); ++i) {
-      SimRobot& a = robots_[sorted_[i]];
+      const double ax = robots_[sorted_[i]].pos.x();
       for (std::size_t j = i + 1; j < sorted_.size(); ++j) {
-        SimRobot& b = robots_[sorted_[j]];
-        double dx = b.pos.x() - a.pos.x();
+        const SimRobot& b = robots_[sorted_[j]];
+        double dx = b.pos.x() - ax;
         if (dx >= reach + kGapHorizon) break;
-        double dy = b.pos.y() - a.pos.y();
-        double rr = a.spec->radius + b.spec->radius;
+        any |= resolve_pair(sorted_[i], sorted_[j], pass == 0);
+        if (pass == 1) continue;
+        double dy = b.pos.y() - robots_[sorted_[i]].pos.y();
         double d2 = dx * dx + dy * dy;
-        if (d2 >= rr * rr) {
+        if (d2 < near2 && near_.size() < near_.capacity())
+          near_.emplace_back(sorted_[i], sorted_[j]);
+        else
           min_d2 = std::min(min_d2, d2);
-          continue;
-        }
-        any = true;
-        min_d2 = 0;
-        double d = std::sqrt(d2);
-        Vec2 n = d > 1e-9 ? Vec2(dx / d, dy / d) : Vec2(1, 0);
-        double push = 0.5 * (rr - d);
-        a.pos -= n * push;
-        b.pos += n * push;
-        // Perfectly inelastic along the normal: equal masses share the approach speed.
-        double vn = (b.vel - a.vel).dot(n);
-        if (vn < 0) {
-          a.vel += n * (0.5 * vn);
-          b.vel -= n * (0.5 * vn);
-        }
-        if (pass == 0) {
-          WorldEvent e;
-          e.type = EventType::kRobotCollision;
-          e.t = t_;
-          e.robot = sorted_[i];
-          e.other = sorted_[j];
-          e.team = a.team;
-          e.robot_id = a.id;
-          e.pos = Vec3(a.pos.x() + n.x() * a.spec->radius, a.pos.y() + n.y() * a.spec->radius, 0);
-          if (events_.size() < events_.capacity()) events_.push_back(e);
-        }
       }
     }
     if (!any) break;
   }
   // Pairs further apart in x than reach + horizon were not measured: their gap is >= horizon.
-  double min_gap = std::min(min_d2 > 0 ? std::sqrt(min_d2) - reach : 0.0, kGapHorizon);
+  // 1 cm less: the corrections in this call may have moved robots a few mm after measuring.
+  double min_gap = std::min(std::isfinite(min_d2) ? std::sqrt(min_d2) - reach : kGapHorizon, kGapHorizon) - 0.01;
   double closing = 2 * vmax * cfg_.dt;
   next_collision_check_ = steps_ + 1;
-  if (min_gap > 0 && closing > 0 && std::isfinite(min_gap))
+  if (min_gap > 0 && closing > 0)
     next_collision_check_ += static_cast<std::uint64_t>(std::min(min_gap / closing, 1e6));
 }
 

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geom/rules.hpp"
@@ -184,7 +185,8 @@ class World {
  private:
   void step_robots(double dt);
   void collide_robots();
-  static void rotate_robot(SimRobot& r, double delta);
+  bool resolve_pair(int a, int b, bool report);
+  static inline void rotate_robot(SimRobot& r, double delta);
   void step_ball(double dt);
   void try_kicks();
   void ball_robot_contacts();
@@ -201,6 +203,7 @@ class World {
   std::uint64_t steps_ = 0;
   std::vector<SimRobot> robots_;
   std::vector<int> sorted_;  // robot indices sorted by x (sweep and prune)
+  std::vector<std::pair<int, int>> near_;  // pairs checked at every step
   std::array<std::array<int, kMaxRobotsPerTeam>, 2> index_{};
   SimBall ball_;
   BallTrajectory traj_;
