@@ -85,8 +85,8 @@ std::uint64_t race_state_hash(const FkState& s) {
 }
 
 FreeKickDomain::FreeKickDomain(const RoutineBook& book, const OpponentConfig& opp, const RuleSet& rules,
-                               SearchOptions opt, RaceParams race)
-    : book_(book), opp_(opp), rules_(rules), opt_(std::move(opt)), race_(race) {
+                               SearchOptions opt, RaceParams race, RuleOptions rule_options)
+    : book_(book), opp_(opp), rules_(rules, rule_options), opt_(std::move(opt)), race_(race) {
   race_.opp = opp_.model;
 }
 

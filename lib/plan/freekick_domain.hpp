@@ -77,7 +77,7 @@ struct RoutineContext {
 class FreeKickDomain : public Domain<FkState> {
  public:
   FreeKickDomain(const RoutineBook& book, const OpponentConfig& opp, const RuleSet& rules,
-                 SearchOptions opt = {}, RaceParams race = {});
+                 SearchOptions opt = {}, RaceParams race = {}, RuleOptions rule_options = {});
 
   // Resolves the candidate routines for a kick from s0: zone match, allow/deny, and (if given)
   // only those in `only` (book indices). Robots are assigned to roles by distance; our goalie

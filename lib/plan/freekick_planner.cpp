@@ -6,7 +6,7 @@ namespace sslkit::plan {
 
 FreeKickPlanner::FreeKickPlanner(const RoutineBook& book, const OpponentConfig& opp, const RuleSet& rules,
                                  PlannerOptions opt)
-    : opt_(std::move(opt)), domain_(book, opp, rules, opt_.search, opt_.race) {}
+    : opt_(std::move(opt)), domain_(book, opp, rules, opt_.search, opt_.race, opt_.rule_options) {}
 
 Decision FreeKickPlanner::decide(const FkState& s0, int goalie, const std::vector<int>* only) {
   Decision d;

@@ -11,6 +11,7 @@ namespace sslkit::plan {
 struct PlannerOptions {
   SearchOptions search;
   RaceParams race;
+  RuleOptions rule_options;      // kick-deadline margin, dribbling limit
   std::uint64_t seed = 1;
   std::uint64_t max_nodes = 0;   // anytime budget in search nodes (deterministic); 0 = none
   double max_seconds = 0;        // wall-time budget (not deterministic); 0 = none
