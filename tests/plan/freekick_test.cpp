@@ -357,3 +357,23 @@ TEST(PlanRace, FlatSpeedInvertsTheBallModel) {
   EXPECT_DOUBLE_EQ(flat_speed_for(8.0, 6.0, 6.5, prm), 6.5);  // capped
 }
 }  // namespace
+
+namespace {
+TEST(PlanOpponent, ShippedOpponentFilesLoadAndLeaveRoutinesToChoose) {
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  for (const char* name : {"default", "parsian-like", "erforce-like"}) {
+    OpponentConfig c = OpponentConfig::load(std::string(SSLKIT_SOURCE_DIR) + "/data/opponents/" + name + ".json");
+    EXPECT_EQ(c.name, name);
+    for (Zone z : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf}) {
+      int n = 0;
+      for (const auto& r : book.routines) n += (r.zone == z && c.allowed(r));
+      EXPECT_GE(n, 5) << name << " " << zone_name(z);
+    }
+  }
+  OpponentConfig p = OpponentConfig::load(std::string(SSLKIT_SOURCE_DIR) + "/data/opponents/parsian-like.json");
+  EXPECT_EQ(p.initial.type, ActionType::kPass);
+  EXPECT_DOUBLE_EQ(p.model.reaction_delay, 0.3);
+  EXPECT_FALSE(p.allowed(book.routines[static_cast<std::size_t>(book.find("corner-late-runner"))]));
+}
+}  // namespace
