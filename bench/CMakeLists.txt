@@ -21,3 +21,5 @@ sslkit_bench(bench_io SOURCES io_bench.cpp DEPS sslkit_io)
 sslkit_bench(bench_logcut SOURCES logcut_bench.cpp DEPS sslkit_logcut)
 # ssl-vision-fuse: camera frames per second and per-frame latency through lib/vision.
 sslkit_bench(bench_vision SOURCES vision_bench.cpp DEPS sslkit_vision sslkit_sim)
+sslkit_bench(bench_plan SOURCES plan_bench.cpp DEPS sslkit_plan)
+target_compile_definitions(bench_plan PRIVATE SSLKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

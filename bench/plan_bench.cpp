@@ -1,0 +1,151 @@
+// Planner benchmarks (issue #6 bars): one roll-out (interception race), the full choice among
+// all 60 routines, the per-frame refinement (p99 reported as a counter), the anytime answer.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "plan/freekick_planner.hpp"
+
+using namespace sslkit;
+using namespace sslkit::plan;
+
+namespace {
+
+const RuleSet& rules() {
+  static RuleSet r = RuleSet::division_b();
+  return r;
+}
+const RoutineBook& book() {
+  static RoutineBook b = RoutineBook::load(std::string(SSLKIT_SOURCE_DIR) + "/data/routines/routines.json", rules());
+  return b;
+}
+
+Robot bot(double x, double y, std::uint32_t id) {
+  Robot r;
+  r.pos = {x, y};
+  r.id = id;
+  return r;
+}
+
+// A Div B corner kick, 6 v 6 (same as the tests' fixture).
+FkState corner() {
+  const Field& f = rules().field;
+  double hl = f.half_length(), hw = f.half_width();
+  FkState s;
+  s.ball = Vec2(hl - 0.2, hw - 0.2);
+  s.n_ours = 6;
+  s.ours[0] = bot(-hl + 0.2, 0, 0);
+  s.ours[1] = bot(s.ball.x() + 0.1, s.ball.y() + 0.05, 1);
+  s.ours[2] = bot(hl - 2.5, 1.0, 2);
+  s.ours[3] = bot(hl - 2.5, -1.0, 3);
+  s.ours[4] = bot(hl - 3.5, 0.0, 4);
+  s.ours[5] = bot(0.0, 0.0, 5);
+  s.n_theirs = 6;
+  s.theirs[0] = bot(hl - 0.2, 0.2, 0);
+  s.theirs[1] = bot(hl - 1.4, 0.7, 1);
+  s.theirs[2] = bot(hl - 1.4, -0.7, 2);
+  s.theirs[3] = bot(s.ball.x() - 0.5, s.ball.y() - 0.45, 3);
+  s.theirs[4] = bot(hl - 2.6, 0.0, 4);
+  s.theirs[5] = bot(0.5, 1.5, 5);
+  s.goalie_theirs = 0;
+  s.holder = s.place_kicker = 1;
+  s.aim = kPi;
+  return s;
+}
+
+void BM_Rollout(benchmark::State& st) {
+  FkState s = corner();
+  RaceParams p;
+  const Field& f = rules().field;
+  int i = 0;
+  for (auto _ : st) {
+    // Vary the target so nothing is hoisted out of the loop.
+    Kick k{s.ball, Vec2(2.5 + 0.01 * (i & 63), -1.0 + 0.02 * (i & 31)), 4.5, (i & 1) != 0};
+    benchmark::DoNotOptimize(pass_race(s, k, 2, p, f));
+    ++i;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_Rollout);
+
+void BM_FullChoice60(benchmark::State& st) {
+  OpponentConfig opp;
+  PlannerOptions o;
+  o.search.match_zone = false;  // all 60 routines, not only the 15 of the zone
+  o.seed = 3;
+  FreeKickPlanner pl(book(), opp, rules(), o);
+  FkState s = corner();
+  std::uint64_t rollouts = 0, nodes = 0;
+  std::size_t routines = 0;
+  for (auto _ : st) {
+    Decision d = pl.decide(s, 0);
+    benchmark::DoNotOptimize(d.value);
+    rollouts = d.rollouts;
+    nodes = d.nodes;
+    routines = pl.domain().contexts().size();
+  }
+  st.counters["routines"] = static_cast<double>(routines);
+  st.counters["rollouts"] = static_cast<double>(rollouts);
+  st.counters["nodes"] = static_cast<double>(nodes);
+  st.counters["rollouts/s"] = benchmark::Counter(static_cast<double>(rollouts) * static_cast<double>(st.iterations()),
+                                                 benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FullChoice60)->Unit(benchmark::kMillisecond);
+
+// The per-frame work of the controller: re-plan the top 3 routines with a 2500-node budget
+// while the world moves a little every frame. p99 over the frames is reported.
+void BM_RefineFrame(benchmark::State& st) {
+  OpponentConfig opp;
+  PlannerOptions o;
+  o.max_nodes = 2500;
+  FreeKickPlanner pl(book(), opp, rules(), o);
+  FkState s = corner();
+  std::vector<int> top;
+  {
+    FreeKickPlanner full(book(), opp, rules(), PlannerOptions{});
+    Decision d = full.decide(s, 0);
+    for (std::size_t i = 0; i < d.alternatives.size() && i < 3; ++i) top.push_back(book().find(d.alternatives[i].routine));
+  }
+  std::vector<double> ms;
+  int frame = 0;
+  for (auto _ : st) {
+    FkState f = s;
+    f.t = 0.016 * (frame % 200);
+    for (int j = 0; j < f.n_theirs; ++j) f.theirs[static_cast<std::size_t>(j)].pos += Vec2(0.002 * (frame % 50), -0.001 * (frame % 70));
+    auto t0 = std::chrono::steady_clock::now();
+    Decision d = pl.decide(f, 0, &top);
+    auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(d.value);
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    ++frame;
+  }
+  std::sort(ms.begin(), ms.end());
+  if (!ms.empty()) {
+    st.counters["p50_ms"] = ms[ms.size() / 2];
+    st.counters["p99_ms"] = ms[std::min(ms.size() - 1, ms.size() * 99 / 100)];
+    st.counters["max_ms"] = ms.back();
+  }
+}
+BENCHMARK(BM_RefineFrame)->Unit(benchmark::kMillisecond)->Iterations(1000);
+
+// Anytime: a 1 ms wall-time budget over all 60 routines must still give a legal decision.
+void BM_Anytime1ms(benchmark::State& st) {
+  OpponentConfig opp;
+  PlannerOptions o;
+  o.search.match_zone = false;
+  o.max_seconds = 0.001;
+  FreeKickPlanner pl(book(), opp, rules(), o);
+  FkState s = corner();
+  double valid = 0, n = 0;
+  for (auto _ : st) {
+    Decision d = pl.decide(s, 0);
+    valid += d.valid ? 1 : 0;
+    n += 1;
+  }
+  st.counters["valid_fraction"] = valid / n;
+}
+BENCHMARK(BM_Anytime1ms)->Unit(benchmark::kMillisecond);
+
+}  // namespace
