@@ -201,7 +201,10 @@ void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const 
       Vec2 pred = k.info.trajectory.pos_at(std::max(0.0, tau));
       if (k.info.chip && k.info.trajectory.chip().airborne_at(tau) && cams_.has(cam))
         pred = project_to_ground(k.info.trajectory.state_at(tau).pos, cams_.pos(cam), p_.chip.rest_height);
-      const bool off = k.samples.size() >= 3 && (pred - raw).norm() > p_.kick_max_rms;
+      // Until chip vs flat is settled the flat path may be the wrong model: only
+      // then does a far detection mean a touch.
+      const bool settled = k.chip_final || static_cast<int>(k.samples.size()) >= p_.kick_settle_samples;
+      const bool off = settled && k.samples.size() >= 3 && (pred - raw).norm() > p_.kick_max_rms;
       k.off_count = off ? k.off_count + 1 : 0;
       if (k.off_count >= 2) {
         ++s_.kicks_ended_by_fit;

@@ -70,9 +70,21 @@ RobotUpdate RobotTracker::update(double t, const Vec2& pos, std::optional<double
     z_th = pred_th + innov;  // unwrapped measurement
   }
   rejects_ = 0;
-  x_.predict(dt, p.sigma_acc);
-  y_.predict(dt, p.sigma_acc);
-  th_.predict(dt, p.sigma_alpha);
+  // Manoeuvre detection: an innovation far beyond its predicted spread means the
+  // robot accelerates; this step then uses the larger process noise, so the filter
+  // is smooth when the robot cruises and still follows bang-bang manoeuvres.
+  const double s_pos = std::sqrt(0.5 * (x_.var_ahead(dt, p.sigma_acc) + y_.var_ahead(dt, p.sigma_acc)) +
+                                 p.sigma_pos * p.sigma_pos);
+  const bool pos_man = (pos - pred).norm() > p.maneuver_sigmas * s_pos;
+  const double sa = pos_man ? p.sigma_acc_maneuver : p.sigma_acc;
+  x_.predict(dt, sa);
+  y_.predict(dt, sa);
+  bool th_man = false;
+  if (orientation && has_orient_) {
+    const double s_th = std::sqrt(th_.var_ahead(dt, p.sigma_alpha) + p.sigma_orient * p.sigma_orient);
+    th_man = std::abs(z_th - th_.pos_ahead(dt)) > p.maneuver_sigmas * s_th;
+  }
+  th_.predict(dt, th_man ? p.sigma_alpha_maneuver : p.sigma_alpha);
   x_.update(pos.x(), p.sigma_pos);
   y_.update(pos.y(), p.sigma_pos);
   if (orientation) {

@@ -14,8 +14,11 @@ namespace sslkit::vision {
 struct RobotTrackerParams {
   double sigma_pos = 0.0015;     // measurement noise, standard deviation [m]
   double sigma_orient = 0.01;    // measurement noise, standard deviation [rad]
-  double sigma_acc = 3.0;        // white-noise acceleration, standard deviation [m/s^2]
-  double sigma_alpha = 10.0;     // white-noise angular acceleration, std. dev. [rad/s^2]
+  double sigma_acc = 4.0;        // white-noise acceleration, standard deviation [m/s^2]
+  double sigma_alpha = 5.0;      // white-noise angular acceleration, std. dev. [rad/s^2]
+  double sigma_acc_maneuver = 10.0;    // ... in a step whose innovation shows a manoeuvre [m/s^2]
+  double sigma_alpha_maneuver = 60.0;  // ... [rad/s^2]
+  double maneuver_sigmas = 2.5;  // innovation beyond this many predicted sigmas: manoeuvre [1]
   double init_sigma_vel = 1.0;   // initial velocity uncertainty [m/s]
   double init_sigma_omega = 5.0; // initial angular-velocity uncertainty [rad/s]
   double gate_speed = 6.0;       // max implied speed between prediction and detection [m/s]

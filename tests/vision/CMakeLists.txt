@@ -1,2 +1,2 @@
 file(GLOB VISION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-sslkit_test(test_vision SOURCES ${VISION_TESTS} DEPS sslkit_vision)
+sslkit_test(test_vision SOURCES ${VISION_TESTS} DEPS sslkit_vision sslkit_sim)

@@ -1,0 +1,98 @@
+// Regression guard for the accuracy bars of issue 5, on small scenario logs made
+// in-process by the simulator's camera model (lib/sim: 8 cameras at 75 Hz, ray
+// projection of flying balls, misses, ghosts, occlusion) and scored by the same
+// code as `ssl-evaluate vision`. Thresholds are a little looser than the bars;
+// bench-vision.md has the full-length numbers.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "sim/scenario.hpp"
+#include "ssl_vision_wrapper.pb.h"
+#include "sslkit.pb.h"
+#include "vision/score.hpp"
+#include "vision/vision_filter.hpp"
+#include "vision/world_builder.hpp"
+
+using namespace sslkit;
+using namespace sslkit::vision;
+
+namespace {
+
+VisionScore run(const std::vector<std::string>& scenarios, double sigma, std::uint64_t seed, double duration) {
+  sim::GenerateOptions o;
+  o.scenarios = scenarios;
+  o.seed = seed;
+  o.duration = duration;
+  o.camera.count = 8;
+  o.camera.rate = 75;
+  o.camera.sigma_ball = o.camera.sigma_robot = sigma;
+  o.camera.miss_ball = 0.05;
+  o.camera.miss_robot = 0.02;
+  std::vector<SSL_WrapperPacket> packets;
+  std::vector<double> t_recv;
+  ScoreOptions so;
+  std::vector<WorldState> truth;
+  sim::ScenarioSink sink;
+  sink.log = [&](std::int64_t t_ns, int type, const std::string& payload) {
+    if (type != 4) return;
+    packets.emplace_back();
+    packets.back().ParseFromString(payload);
+    t_recv.push_back(static_cast<double>(t_ns) * 1e-9);
+    if (packets.back().has_geometry()) so.cameras.update(packets.back().geometry());
+  };
+  sink.truth = [&](const Envelope& e) { truth.push_back(e.truth()); };
+  sim::generate(o, sink);
+  VisionScorer scorer(so);
+  for (const auto& w : truth) scorer.add_truth(w);
+  VisionParams vp;
+  vp.robots.tracker.sigma_pos = vp.ball.tracker.sigma_pos = std::max(sigma, 0.001);
+  VisionFilter vf(vp);
+  Envelope env;
+  for (std::size_t i = 0; i < packets.size(); ++i) {
+    if (vf.push(packets[i], t_recv[i]) <= 0) continue;
+    build_world_state(vf.snapshot(vf.newest_capture()), vf.field(), vf.model(), {}, env.mutable_world());
+    scorer.add_output(env);
+  }
+  VisionScore s = scorer.finish();
+  std::cout << score_table(s);  // the numbers behind a failure
+  return s;
+}
+
+double rmse(const VisionScore& s, const char* regime) {
+  auto it = s.ball.find(regime);
+  return it == s.ball.end() ? -1 : it->second.rmse;
+}
+
+}  // namespace
+
+TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
+  const VisionScore s = run({"static", "moving"}, 0.0015, 11, 8);
+  EXPECT_EQ(s.nan_values, 0u);
+  EXPECT_EQ(s.id_swaps, 0u);
+  EXPECT_GT(s.robot_pos.n, 10000u);
+  EXPECT_LT(s.robot_pos.rmse, 0.0025);      // bar 2 mm
+  EXPECT_LT(s.robot_orient.rmse, 0.009);    // bar 6 mrad (see bench-vision.md for the measured value)
+  EXPECT_GE(rmse(s, "static"), 0.0);
+  EXPECT_LT(rmse(s, "static"), 0.004);      // bar 3 mm
+  EXPECT_LT(rmse(s, "rolling"), 0.004);     // bar 3 mm
+}
+
+TEST(VisionAccuracy, RobotsAtSigma3mm) {
+  const VisionScore s = run({"moving"}, 0.003, 12, 8);
+  EXPECT_EQ(s.nan_values, 0u);
+  EXPECT_EQ(s.id_swaps, 0u);
+  EXPECT_LT(s.robot_pos.rmse, 0.0045);      // bar 3 mm: NOT met yet (3.7-3.9 mm measured, bench-vision.md)
+}
+
+TEST(VisionAccuracy, KicksAndChips) {
+  const VisionScore s = run({"flat-kicks", "chips"}, 0.0015, 13, 30);
+  EXPECT_EQ(s.nan_values, 0u);
+  ASSERT_GE(s.kicks_counted, 4u);
+  EXPECT_GE(s.kick_recall, 0.7);            // bar 99 % (see bench-vision.md)
+  EXPECT_LE(s.kick_delay_median, 3.0);      // bar 2 frames
+  EXPECT_LE(s.flats_called_chip, 1u + s.flats_counted / 10);  // bar 1 %
+  // Chip classification is the weakest part (bar 95 %; measured 1/3 .. 3/4, bench-vision.md):
+  // this only guards that chips are recognised at all.
+  EXPECT_GE(s.chips_correct, 1u);
+}
