@@ -292,9 +292,7 @@ TEST(RadioE2E, SigtermSendsStopFramesBeforeExiting) {
     return stops == 3;
   });
   EXPECT_EQ(stops, 3);
-  const int st = radio.wait();
-  EXPECT_TRUE(st == 0 || st == 1 || st == 130 || st == 143) << st;  // not killed by the signal
-  EXPECT_LT(st, 128 + SIGTERM) << "died from the signal without cleanup";
+  EXPECT_EQ(radio.wait(), 0) << radio.err();  // a clean stop, not death by the signal
 }
 
 // UDP socket on loopback with an ephemeral port, for the simulator stand-ins.
