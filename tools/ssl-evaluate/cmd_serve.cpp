@@ -17,6 +17,7 @@ struct ServeArgs {
   bool realtime = false;
   bool no_referee = false;
   bool verbose = false;
+  double noise_mm = -1;
 };
 }  // namespace
 
@@ -55,7 +56,7 @@ Command add_serve(CLI::App& parent) {
   app->add_option("--seed", o.seed, "seed for the camera model")->capture_default_str();
   app->add_option("--cameras", o.camera.count, "number of cameras")->check(CLI::Range(1, 16))->capture_default_str();
   app->add_option("--rate", o.camera.rate, "frame rate per camera [Hz]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
-  app->add_option("--noise", o.camera.sigma_ball, "ball position noise sigma [m]")->check(CLI::NonNegativeNumber);
+  app->add_option("--noise", a->noise_mm, "position noise sigma for ball and robots [mm]")->check(CLI::NonNegativeNumber);
   app->add_option("--miss", o.camera.miss_ball, "probability a visible ball is missed per frame")->check(CLI::Range(0.0, 1.0));
   app->add_option("--ghost", o.camera.ghost_ball, "probability of a false ball per frame")->check(CLI::Range(0.0, 1.0));
   app->add_flag("-v,--verbose", a->verbose, "print packet counts at the end");
@@ -63,6 +64,7 @@ Command add_serve(CLI::App& parent) {
     sim::ServerOptions opt = a->opt;
     if (a->realtime) opt.speed = 1.0;
     if (a->no_referee) opt.referee.clear();
+    if (a->noise_mm >= 0) opt.camera.sigma_ball = opt.camera.sigma_robot = a->noise_mm * 1e-3;
     install_signal_handlers();
     sim::Server server(opt);
     server.run();
