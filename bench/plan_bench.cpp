@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "plan/freekick_planner.hpp"
@@ -108,17 +109,22 @@ void BM_RefineFrame(benchmark::State& st) {
     Decision d = full.decide(s, 0);
     for (std::size_t i = 0; i < d.alternatives.size() && i < 3; ++i) top.push_back(book().find(d.alternatives[i].routine));
   }
-  std::vector<double> ms;
+  std::vector<double> ms, wall;
   int frame = 0;
   for (auto _ : st) {
     FkState f = s;
     f.t = 0.016 * (frame % 200);
     for (int j = 0; j < f.n_theirs; ++j) f.theirs[static_cast<std::size_t>(j)].pos += Vec2(0.002 * (frame % 50), -0.001 * (frame % 70));
+    // Thread CPU time: the bar is "on one core"; the shared machine's wall clock is also given.
+    timespec c0, c1;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     auto t0 = std::chrono::steady_clock::now();
     Decision d = pl.decide(f, 0, &top);
     auto t1 = std::chrono::steady_clock::now();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     benchmark::DoNotOptimize(d.value);
-    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    ms.push_back(static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6);
+    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     ++frame;
   }
   std::sort(ms.begin(), ms.end());
@@ -126,6 +132,8 @@ void BM_RefineFrame(benchmark::State& st) {
     st.counters["p50_ms"] = ms[ms.size() / 2];
     st.counters["p99_ms"] = ms[std::min(ms.size() - 1, ms.size() * 99 / 100)];
     st.counters["max_ms"] = ms.back();
+    std::sort(wall.begin(), wall.end());
+    st.counters["wall_p99_ms"] = wall[std::min(wall.size() - 1, wall.size() * 99 / 100)];
   }
 }
 BENCHMARK(BM_RefineFrame)->Unit(benchmark::kMillisecond)->Iterations(1000);

@@ -100,6 +100,11 @@ class FreeKickDomain : public Domain<FkState> {
   double heuristic(const Action& a, const FkState& s) const override;
   void terminal_states(const Action& a, const FkState& s, Rng& rng, std::vector<Outcome<FkState>>& out) const override;
   std::uint64_t abstract_key(const Action& a, const FkState& s) const override;
+  // Once the budget is spent: no races, a routine not searched is worth nothing yet.
+  double fallback(const Action& a, const FkState& s) const override {
+    (void)s;
+    return a.task == kRoutine ? 0.0 : (a.task >= kKick ? opp_.rewards.step : 0.0);
+  }
 
   // The kick a Pass/Lob/Shoot (or its kickTo/kick) would make from s.
   Kick kick_of(const Action& a, const FkState& s) const;

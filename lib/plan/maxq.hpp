@@ -68,6 +68,8 @@ class Domain {
   virtual double heuristic(const Action& a, const S& s) const = 0;
   // Terminal states of child `a` from s (for a primitive: its successor states). May sample.
   virtual void terminal_states(const Action& a, const S& s, Rng& rng, std::vector<Outcome<S>>& out) const = 0;
+  // Value used instead of the heuristic once the anytime budget is spent (must be cheap).
+  virtual double fallback(const Action& a, const S& s) const { return heuristic(a, s); }
   // Abstracted-state key for the cache (variables irrelevant to `a` left out); 0 = do not cache.
   virtual std::uint64_t abstract_key(const Action& a, const S& s) const {
     (void)a;
@@ -162,8 +164,8 @@ class MaxqPlanner {
   bool budget_spent() {
     if (stats_.budget_exhausted) return true;
     if (cfg_.max_nodes && stats_.nodes >= cfg_.max_nodes) stats_.budget_exhausted = true;
-    // Checking the clock costs ~20 ns; every 64 nodes is plenty.
-    if (cfg_.max_seconds > 0 && (stats_.nodes & 63) == 0 &&
+    // Checking the clock costs ~20 ns; every 16 nodes keeps the overrun small.
+    if (cfg_.max_seconds > 0 && (stats_.nodes & 15) == 0 &&
         ns_to_s(monotonic_ns() - start_ns_) >= cfg_.max_seconds)
       stats_.budget_exhausted = true;
     return stats_.budget_exhausted;
@@ -192,7 +194,12 @@ class MaxqPlanner {
       return out;
     }
     const auto ti = static_cast<std::size_t>(a.task);
-    if (d[ti] >= limit(a.task) || (!is_root && budget_spent())) {
+    if (!is_root && budget_spent()) {
+      ++stats_.heuristic_leaves;
+      out.value = dom_.fallback(a, s);
+      return out;
+    }
+    if (d[ti] >= limit(a.task)) {
       ++stats_.heuristic_leaves;
       out.value = dom_.heuristic(a, s);
       return out;

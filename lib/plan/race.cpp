@@ -79,8 +79,9 @@ double opponents_race(const FkState& s, const std::array<Sample, 32>& smp, int m
         continue;
       }
     }
-    if (best_i >= 0 && best > -4 * p.slack_scale - 0.3) {
-      // Close enough to matter: the bang-bang time from lib/model, with the robot's velocity.
+    if (best_i >= 0 && best > -4 * p.slack_scale - 0.3 && o.vel.squaredNorm() > 0.04) {
+      // A moving robot close enough to matter: lib/model's bang-bang time with its velocity.
+      // (From rest, quick_time is that same time: accelerate along the line, pass through.)
       const Sample& q = smp[static_cast<std::size_t>(best_i)];
       Vec2 to = q.p - o.pos;
       double dn = to.norm();
@@ -149,7 +150,9 @@ RaceResult pass_race(const FkState& s, const Kick& k, int receiver, const RacePa
   Vec2 to = q - rc.pos;
   double dn = to.norm();
   Vec2 aim = dn > p.reach ? Vec2(q - to / dn * p.reach) : rc.pos;
-  r.receiver_slack = t_at - time_to_reach(rc.pos, rc.vel, aim, p.own);
+  double t_recv = rc.vel.squaredNorm() > 0.04 ? time_to_reach(rc.pos, rc.vel, aim, p.own)
+                                               : quick_time((aim - rc.pos).norm(), p.own);
+  r.receiver_slack = t_at - t_recv;
   // A chip must also be low enough when it reaches the receiver.
   double p_recv = traj.touchable_at(t_at) ? sigmoid(r.receiver_slack / p.slack_scale) : 0.2;
   r.p_success = clear * p_recv;
