@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace sslkit::vision {
 
@@ -147,9 +145,6 @@ void BallFusion::refit_kick() {
     // When the two fits did not use the same samples, the last decision stands.
     const bool is_chip = comparable ? c.ok && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && F > p_.chip_f
                                     : info.chip && c.ok && c.rms < p_.chip_max_rms;
-    if (std::getenv("SSLKIT_VISION_DEBUG"))
-      std::fprintf(stderr, "chip? n=%d ok=%d apex=%.3f chip_rms=%.4f flat_rms=%.4f F=%.1f\n", n, c.ok, c.apex(),
-                   c.rms, k.flat.rms, F);
     if (is_chip) {
       k.chip = c;
       if (!info.chip) ++s_.chips;
