@@ -126,6 +126,36 @@ double BangBang1D::acc_at(double t) const {
   return 0;
 }
 
+double bang_bang_time_1d(double x0, double v0, double x1, double acc, double brake, double vmax) {
+  // The same case analysis as the BangBang1D constructor, summing durations only.
+  acc = std::max(acc, kTiny);
+  brake = std::max(brake, kTiny);
+  vmax = std::max(vmax, kTiny);
+  double d = x1 - x0;
+  double s = d > 0 ? 1.0 : d < 0 ? -1.0 : (v0 > 0 ? -1.0 : 1.0);
+  d = std::abs(d);
+  double v = s * v0, t = 0;
+  if (v < 0) {
+    t += -v / brake;
+    d += v * v / (2 * brake);
+    v = 0;
+  } else if (v * v / (2 * brake) > d + 1e-12) {
+    t += v / brake;
+    d = v * v / (2 * brake) - d;
+    v = 0;
+  }
+  if (d <= 1e-12 && std::abs(v) <= 1e-12) return t;
+  if (v > vmax) {
+    t += (v - vmax) / brake;
+    d -= (v * v - vmax * vmax) / (2 * brake);
+    v = vmax;
+  }
+  double peak = std::sqrt(std::max(0.0, (d + v * v / (2 * acc)) / (1 / (2 * acc) + 1 / (2 * brake))));
+  if (peak <= vmax) return t + std::max(0.0, (peak - v) / acc) + peak / brake;
+  double d_acc = (vmax * vmax - v * v) / (2 * acc), d_brk = vmax * vmax / (2 * brake);
+  return t + std::max(0.0, (vmax - v) / acc) + std::max(0.0, d - d_acc - d_brk) / vmax + vmax / brake;
+}
+
 double pass_time_1d(double x0, double v0, double x1, double acc, double brake, double vmax) {
   double d = x1 - x0;
   if (std::abs(d) <= 1e-12) return 0;
@@ -167,9 +197,9 @@ BangBang2D::BangBang2D(const Vec2& p0, const Vec2& v0, const Vec2& target, const
   Vec2 start = p0 + v0 * delay_;
   auto axes = [&](double alpha) {
     double c = std::cos(alpha), s = std::sin(alpha);
-    BangBang1D x(start.x(), v0.x(), target.x(), l.acc * c, l.brake * c, l.vel * c);
-    BangBang1D y(start.y(), v0.y(), target.y(), l.acc * s, l.brake * s, l.vel * s);
-    return std::pair<double, double>(x.duration(), y.duration());
+    return std::pair<double, double>(
+        bang_bang_time_1d(start.x(), v0.x(), target.x(), l.acc * c, l.brake * c, l.vel * c),
+        bang_bang_time_1d(start.y(), v0.y(), target.y(), l.acc * s, l.brake * s, l.vel * s));
   };
   double alpha = kPi / 4;
   synchronise(axes, &alpha);
@@ -205,7 +235,7 @@ double time_to_reach(const Vec2& p0, const Vec2& v0, const Vec2& target, const M
   auto axes = [&](double alpha) {
     double c = std::cos(alpha), s = std::sin(alpha);
     return std::pair<double, double>(pass_time_1d(0, u, dist, l.acc * c, l.brake * c, l.vel * c),
-                                     BangBang1D(0, w, 0, l.acc * s, l.brake * s, l.vel * s).duration());
+                                     bang_bang_time_1d(0, w, 0, l.acc * s, l.brake * s, l.vel * s));
   };
   return delay + synchronise(axes, nullptr);
 }

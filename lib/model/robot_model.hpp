@@ -47,6 +47,9 @@ class BangBang1D {
   double x0_ = 0, v0_ = 0, total_ = 0;
 };
 
+// BangBang1D(x0, v0, x1, ...).duration() without building the profile (for searches).
+double bang_bang_time_1d(double x0, double v0, double x1, double acc, double brake, double vmax);
+
 // Earliest time to be at x1 when passing through is allowed (any final velocity).
 double pass_time_1d(double x0, double v0, double x1, double acc, double brake, double vmax);
 

@@ -44,6 +44,21 @@ TEST(BangBang1D, MovingAwayAndOvershooting) {
   }
 }
 
+TEST(BangBang1D, DurationOnlyMatchesTheProfile) {
+  double seed = 0.1234;
+  for (int i = 0; i < 2000; ++i) {
+    auto r = [&] {
+      seed = std::fmod(seed * 9301.0 + 0.49297, 1.0);
+      return seed;
+    };
+    double x0 = r() * 8 - 4, v0 = r() * 8 - 4, x1 = r() * 8 - 4;
+    double a = 0.5 + r() * 5, b = 0.5 + r() * 8, vm = 0.3 + r() * 4;
+    BangBang1D p(x0, v0, x1, a, b, vm);
+    EXPECT_NEAR(bang_bang_time_1d(x0, v0, x1, a, b, vm), p.duration(), 1e-9);
+    EXPECT_NEAR(p.pos_at(p.duration()), x1, 1e-7);
+  }
+}
+
 TEST(BangBang1D, PassThroughTimes) {
   // PLANNING.md §3.4: 4 m/s^2, 3 m/s from rest: 0.5 m in 0.50 s, 2 m in 1.04 s.
   EXPECT_NEAR(pass_time_1d(0, 0, 0.5, 4, 4, 3), 0.50, 0.005);
