@@ -7,6 +7,9 @@
 #include "io/samples.hpp"
 #include "io/source.hpp"
 #include "io/stream.hpp"
+#include "radio/codec.hpp"
+
+#include <cstring>
 
 namespace sslkit::fuzz {
 namespace {
@@ -166,6 +169,55 @@ std::vector<std::string> datagram_seeds() {
   return {};
 }
 
+// ---- radio link (serial byte stream from the base station / robots) -------------------
+
+// Bytes off the serial line through the COBS receiver into both frame decoders: whatever
+// decodes must re-encode to the very same bytes (the codec has no lossy fields on the air).
+void radio_link(const std::uint8_t* data, std::size_t size) {
+  radio::CobsReceiver rx;
+  for (std::size_t i = 0; i < size; ++i) {
+    if (rx.push(data[i]) != radio::CobsReceiver::Event::Frame) continue;
+    std::uint8_t again[radio::kCommandFrameSize];
+    radio::CommandFrame cmd;
+    if (radio::decode_command(rx.data(), rx.size(), cmd) == radio::Status::Ok) {
+      if (radio::encode_command(cmd, again) != radio::kCommandFrameSize ||
+          std::memcmp(again, rx.data(), radio::kCommandFrameSize) != 0)
+        __builtin_trap();
+    }
+    radio::Feedback fb;
+    if (radio::decode_feedback(rx.data(), rx.size(), fb) == radio::Status::Ok) {
+      if (radio::encode_feedback(fb, again) != radio::kFeedbackFrameSize ||
+          std::memcmp(again, rx.data(), radio::kFeedbackFrameSize) != 0)
+        __builtin_trap();
+    }
+  }
+}
+
+std::vector<std::string> radio_seeds() {
+  radio::CommandFrame cmd;
+  cmd.seq = 7;
+  cmd.count = 2;
+  cmd.robots[0].id = 3;
+  cmd.robots[0].vx = 1200;
+  cmd.robots[0].trigger = radio::Trigger::OnBarrier;
+  cmd.robots[1].id = 9;
+  cmd.robots[1].omega = -3000;
+  std::uint8_t packet[radio::kCommandFrameSize];
+  std::uint8_t line[radio::kSerialFrameMax];
+  radio::encode_command(cmd, packet);
+  std::size_t n = radio::serial_frame(packet, sizeof packet, line, sizeof line);
+  std::string command(reinterpret_cast<const char*>(line), n);
+  radio::Feedback fb;
+  fb.id = 3;
+  fb.battery = 160;
+  fb.wheel[2] = -500;
+  std::uint8_t fpacket[radio::kFeedbackFrameSize];
+  radio::encode_feedback(fb, fpacket);
+  n = radio::serial_frame(fpacket, sizeof fpacket, line, sizeof line);
+  std::string feedback(reinterpret_cast<const char*>(line), n);
+  return {command, feedback, command + "garbage" + feedback};
+}
+
 }  // namespace
 
 const std::vector<TargetInfo>& targets() {
@@ -179,6 +231,7 @@ const std::vector<TargetInfo>& targets() {
       {"datagram_tracked", datagram<DatagramKind::kTracked>, datagram_seeds<DatagramKind::kTracked>},
       {"datagram_grsim_status", datagram<DatagramKind::kGrsimStatus>, datagram_seeds<DatagramKind::kGrsimStatus>},
       {"datagram_sim_feedback", datagram<DatagramKind::kSimFeedback>, datagram_seeds<DatagramKind::kSimFeedback>},
+      {"radio_link", radio_link, radio_seeds},
   };
   return all;
 }
