@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# `make demo`: the Table 1 experiment (SRC 2017 paper) as one command, then a
+# defence model fitted from a simulated log cut with ssl-logcut, then (when all
+# tools exist) one live free kick through the shell pipeline.
+# Usage: scripts/demo.sh BUILD_DIR
+# It prints plainly what this build cannot run yet; it never fakes output.
+set -euo pipefail
+
+BUILD=${1:-build}
+BIN="$BUILD/bin"
+OUT="$BUILD/demo"
+mkdir -p "$OUT"
+say() { printf '\n== %s\n' "$*"; }
+missing=()
+
+say "1. Table 1: free kicks against the five built-in opponent defence models (200 kicks each)"
+policies="primitive,planner"
+if ! "$BIN/ssl-evaluate" run --fast --kicks 1 --policy planner --opponents builtin:zonal -q --no-progress >/dev/null 2>"$OUT/probe.err"; then
+  echo "NOT AVAILABLE YET: the planner policy ($(tail -n1 "$OUT/probe.err" | sed 's/^[^:]*: error: //'))."
+  echo "Running the primitive routine only; the planner column of Table 1 is missing."
+  policies="primitive"
+  missing+=("planner policy in ssl-evaluate run")
+fi
+mode=(--fast)
+if "$BIN/ssl-evaluate" run --kicks 1 --policy primitive --opponents builtin:zonal -q --no-progress >/dev/null 2>"$OUT/probe.err"; then
+  mode=()
+else
+  echo "NOT AVAILABLE YET: the full chain (camera model -> fusion -> planner -> radio codec -> physics); using --fast (truth -> physics)."
+  missing+=("full-chain mode of ssl-evaluate run")
+fi
+start=$(date +%s.%N)
+"$BIN/ssl-evaluate" run "${mode[@]}" --kicks 200 --seed 2017 --policy "$policies" --threads 2 \
+  --json "$OUT/report.json" --md "$OUT/report.md" --svg "$OUT/report.svg"
+end=$(date +%s.%N)
+printf 'wall time: %.1f s on %s cores; report.json, report.md, report.svg in %s\n' \
+  "$(echo "$end - $start" | bc)" "$(nproc)" "$OUT"
+
+say "2. A defence model fitted from a log: simulate, cut the free kicks with ssl-logcut, fit"
+"$BIN/ssl-evaluate" generate --scenario free-kick --rules 2017 --cameras 4 --seed 7 -o "$OUT/kick.log" >/dev/null
+"$BIN/ssl-logcut" info "$OUT/kick.log" | head -n 20
+"$BIN/ssl-logcut" cut "$OUT/kick.log" --command DIRECT_FREE,INDIRECT_FREE --until STOP,HALT -o "$OUT/kicks.log"
+echo "cut: $(stat -c %s "$OUT/kicks.log") bytes of free-kick windows in $OUT/kicks.log"
+if "$BIN/ssl-evaluate" fit "$OUT/kicks.log" --team yellow --name sim-yellow -o "$OUT/sim-yellow.json"; then
+  "$BIN/ssl-evaluate" run --fast --kicks 50 --seed 1 --policy primitive --opponents "$OUT/sim-yellow.json" --no-progress
+fi
+
+say "3. One live free kick through the shell pipeline (loopback, non-default ports)"
+live_ok=1
+for t in ssl-vision-fuse ssl-plan-freekick ssl-radio; do
+  if ! "$BIN/$t" --help >/dev/null 2>&1; then live_ok=0; missing+=("$t"); fi
+done
+if ! "$BIN/ssl-evaluate" serve --help >/dev/null 2>&1; then live_ok=0; missing+=("ssl-evaluate serve"); fi
+if [ "$live_ok" = 1 ]; then
+  echo "NOT WIRED YET: the live kick needs the serve/fuse/plan/radio options agreed between the tools;"
+  echo "this demo does not run it yet (no output is faked)."
+  missing+=("live pipeline step of the demo")
+else
+  echo "NOT AVAILABLE YET: ${missing[*]}"
+fi
+
+if [ "${#missing[@]}" -gt 0 ]; then
+  say "Not in this build yet"
+  printf ' - %s\n' "${missing[@]}"
+fi
