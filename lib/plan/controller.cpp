@@ -120,7 +120,7 @@ void Controller::decide(const View& v, bool full) {
     planner_.set_budget(opt_.refine_nodes, 0);
     decision_ = planner_.decide(s, v.goalie, &top_);
   }
-  (void)t0;
+  think_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   have_decision_ = true;
   if (decision_.valid && decision_.is_kick) {
     int r = FreeKickDomain::local_of(decision_.first.param) / 16;
@@ -153,6 +153,7 @@ Plan Controller::make_plan(const View& v, const char* phase) const {
   if (kicker_id_ >= 0) p.set_kicker(static_cast<std::uint32_t>(kicker_id_));
   if (opp_.initial.forced()) p.set_initial_action(opp_.initial.describe());
   p.set_rollouts(d.rollouts);
+  if (opt_.timing) p.set_think_time(static_cast<float>(think_));
   (void)v;
   return p;
 }

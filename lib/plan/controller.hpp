@@ -90,7 +90,8 @@ class Controller {
   bool have_follow_ = false;
   bool locked_ = false;            // the place kicker committed to the planned kick
   std::string result_;
-  std::string last_key_;           // routine + first action of the last emitted plan
+  std::string last_key_;
+  double think_ = 0;               // [s] wall time of the last decision (reported with timing)           // routine + first action of the last emitted plan
 };
 
 }  // namespace sslkit::plan
