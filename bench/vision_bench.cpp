@@ -28,7 +28,7 @@ struct Data {
 };
 
 const Data& data() {
-  static const Data d = [] {
+  static const Data data_ = [] {
     Data d;
     sim::GenerateOptions o;
     o.scenarios = {"moving", "flat-kicks", "chips"};
@@ -52,7 +52,7 @@ const Data& data() {
     sim::generate(o, sink);
     return d;
   }();
-  return d;
+  return data_;
 }
 
 // The whole filter and a world state per camera frame.
@@ -77,7 +77,7 @@ void BM_FuseFrames(benchmark::State& state) {
     benchmark::DoNotOptimize(w);
   }
   std::sort(per_frame.begin(), per_frame.end());
-  const auto q = [&](double f) { return per_frame[static_cast<std::size_t>(f * (per_frame.size() - 1))] * 1e6; };
+  const auto q = [&](double f) { return per_frame[static_cast<std::size_t>(f * static_cast<double>(per_frame.size() - 1))] * 1e6; };
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(d.frames * state.iterations()), benchmark::Counter::kIsRate);
   state.counters["p50_us"] = q(0.5);

@@ -234,7 +234,7 @@ void VisionScorer::score_world(const WorldState& w) {
     was = swap;
     if (swap) continue;
     s_.robot_pos.add(e);
-    s_.robot_orient.add(std::abs(wrap_angle(r.orientation() - own->orient)));
+    s_.robot_orient.add(std::abs(wrap_angle(static_cast<double>(r.orientation()) - own->orient)));
     if (r.has_vel() && finite2(r.vel())) s_.robot_vel.add((Vec2(r.vel().x(), r.vel().y()) - own->vel).norm());
   }
 }
