@@ -13,32 +13,9 @@
 
 namespace sslkit {
 
-void put_be64(char* p, std::uint64_t v) {
-  for (int i = 7; i >= 0; --i) {
-    p[i] = static_cast<char>(v & 0xff);
-    v >>= 8;
-  }
-}
-void put_be32(char* p, std::uint32_t v) {
-  for (int i = 3; i >= 0; --i) {
-    p[i] = static_cast<char>(v & 0xff);
-    v >>= 8;
-  }
-}
-std::uint64_t get_be64(const char* p) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v = (v << 8) | static_cast<unsigned char>(p[i]);
-  return v;
-}
-std::uint32_t get_be32(const char* p) {
-  std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(p[i]);
-  return v;
-}
-
 namespace {
 
-constexpr std::size_t kInitialBuffer = 64 * 1024;  // grows by doubling up to the record cap
+constexpr std::size_t kInitialBuffer = 256 * 1024;
 constexpr std::size_t kMaxKeptDamage = 1000;
 constexpr std::string_view kIndexMagic = "INDEXED";
 constexpr std::size_t kIndexTail = 8 + 7;  // back-offset + "INDEXED"
@@ -207,6 +184,16 @@ bool LogReader::resync_from(std::uint64_t damage_begin, const std::string& why) 
 }
 
 bool LogReader::next(LogRecord& rec) {
+  LogRecordView v;
+  if (!next_view(v)) return false;
+  rec.t_ns = v.t_ns;
+  rec.type = v.type;
+  rec.offset = v.offset;
+  rec.payload.assign(v.payload.data(), v.payload.size());
+  return true;
+}
+
+bool LogReader::next_view(LogRecordView& rec) {
   while (!stopped_) {
     std::size_t avail = fill(kRecordHeaderSize);
     std::uint64_t at = offset();
@@ -269,7 +256,7 @@ bool LogReader::next(LogRecord& rec) {
     rec.t_ns = h.t;
     rec.type = h.type;
     rec.offset = at;
-    rec.payload.assign(buf_.data() + pos_ + kRecordHeaderSize, static_cast<std::size_t>(h.size));
+    rec.payload = std::string_view(buf_.data() + pos_ + kRecordHeaderSize, static_cast<std::size_t>(h.size));
     pos_ += len;
     bool is_index = h.type == static_cast<std::int32_t>(LogType::kIndex2021);
     if (!(is_index && h.t == 0)) {

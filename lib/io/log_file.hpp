@@ -14,6 +14,7 @@
 // the record size cap (default 16 MiB) whatever the file size; a size beyond the
 // cap or negative is corruption and is never allocated.
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -26,6 +27,14 @@
 #include "io/log_record.hpp"
 
 namespace sslkit {
+
+// A record without its own copy of the payload (see LogReader::next_view).
+struct LogRecordView {
+  std::int64_t t_ns = 0;
+  std::int32_t type = 0;
+  std::string_view payload;
+  std::uint64_t offset = 0;
+};
 
 inline constexpr std::string_view kLogMagic = "SSL_LOG_FILE";
 inline constexpr std::int32_t kLogVersion = 1;
@@ -73,6 +82,9 @@ class LogReader {
 
   // The next record; false at the end of the log (or at unrecoverable damage).
   bool next(LogRecord& rec);
+  // The same without copying: `payload` points into the reader's buffer and stays
+  // valid until the next call of next(), next_view() or seek().
+  bool next_view(LogRecordView& rec);
 
   std::int32_t version() const { return version_; }
   const std::string& name() const;
@@ -160,10 +172,24 @@ std::optional<std::vector<std::uint64_t>> read_index(const std::string& path);
 // Returns the number of records indexed.
 std::uint64_t append_index(const std::string& path);
 
-// Big-endian helpers (the container's byte order).
-void put_be64(char* p, std::uint64_t v);
-void put_be32(char* p, std::uint32_t v);
-std::uint64_t get_be64(const char* p);
-std::uint32_t get_be32(const char* p);
+// Big-endian helpers (the container's byte order). Inline: called twice per record.
+inline void put_be64(char* p, std::uint64_t v) {
+  v = __builtin_bswap64(v);
+  std::memcpy(p, &v, 8);
+}
+inline void put_be32(char* p, std::uint32_t v) {
+  v = __builtin_bswap32(v);
+  std::memcpy(p, &v, 4);
+}
+inline std::uint64_t get_be64(const char* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  return __builtin_bswap64(v);
+}
+inline std::uint32_t get_be32(const char* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return __builtin_bswap32(v);
+}
 
 }  // namespace sslkit
