@@ -3,6 +3,8 @@ BUILD     ?= build
 JOBS      ?= $(shell nproc)
 CMAKE_ARGS ?=
 CTEST_ARGS ?=
+# Paths relative to the checkout, so every clone shares one compiler cache.
+export CCACHE_BASEDIR := $(CURDIR)
 
 .PHONY: all build setup configure test demo bench fuzz firmware clean format tidy
 

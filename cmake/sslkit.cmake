@@ -15,6 +15,11 @@ function(sslkit_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main GTest::gmock sslkit_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # Test code itself needs no heavy optimisation (the libraries under test stay -O3);
+  # -O1 cuts its compile time by about a third (measured: 9.5 s -> 6.2 s CPU for one test file).
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   target_compile_definitions(${name} PRIVATE
     SSLKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SSLKIT_BINARY_DIR="${CMAKE_BINARY_DIR}"
