@@ -3,6 +3,7 @@
 #include "core/diag.hpp"
 #include "core/error.hpp"
 #include "eval/defense_model.hpp"
+#include "eval/planner_attacker.hpp"
 
 namespace sslkit::eval {
 
@@ -33,13 +34,11 @@ BatchConfig make_batch_config(const BatchOptions& o) {
 KickSimSettings make_kick_settings(const BatchOptions& o, const BatchConfig& cfg) {
   KickSimSettings s;
   s.full_chain = !o.fast;
-  for (const auto& p : cfg.policies)
-    if (p.kind != Policy::Kind::kPrimitive)
-      throw UsageError("policy '" + p.name() + "' needs the planner controller (lib/plan), which is not in this build yet; "
-                       "available now: primitive",
-                       "--policy");
+  bool planner = false;
+  for (const auto& p : cfg.policies) planner |= p.kind != Policy::Kind::kPrimitive;
+  if (planner) s.attacker = make_planner_attackers(cfg, o.routines);
   if (!o.initial_action.empty())
-    throw UsageError("--initial-action needs the planner controller (lib/plan), which is not in this build yet");
+    throw UsageError("--initial-action is not implemented in this version of ssl-evaluate run");
   return s;
 }
 

@@ -32,7 +32,7 @@ struct KickSimSettings {
   bool full_chain = false;       // camera model -> fusion -> planner -> radio codec -> physics
   double stop_duration = 2.0;    // [s] STOP before the free-kick command (set-up time)
   double play_time = 6.0;        // [s] after the free-kick deadline before a timeout
-  double control_period = 0.01;  // [s]
+  double control_period = 1.0 / 60;  // [s] both teams decide at the vision rate
   // Our team's controller per policy. Empty: only "primitive" is available
   // (lib/sim's scripted attacker: shoot if the lane is clear, else pass, receive, shoot).
   AttackerFactory attacker;

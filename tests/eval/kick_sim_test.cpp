@@ -106,3 +106,24 @@ TEST(EvalKickSim, PrimitiveKicksAreDeterministicAndPlannerSaysWhatIsMissing) {
 
 }  // namespace
 }  // namespace sslkit::eval
+
+#include "eval/batch.hpp"
+
+namespace sslkit::eval {
+namespace {
+TEST(EvalKickSim, PlannerPoliciesRunDeterministically) {
+  BatchOptions o;
+  o.opponents = {"builtin:deep-goalie"};
+  o.kicks = 2;
+  o.policies = "planner,fixed:" + std::string("__missing__");
+  o.fast = true;
+  o.progress = false;
+  EXPECT_THROW(run_evaluation(o), UsageError);  // unknown routine, before any kick
+  o.policies = "planner,random";
+  o.threads = 1;
+  std::string a = report_json_text(run_evaluation(o));
+  o.threads = 2;
+  EXPECT_EQ(a, report_json_text(run_evaluation(o)));
+}
+}  // namespace
+}  // namespace sslkit::eval

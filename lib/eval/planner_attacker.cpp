@@ -1,0 +1,72 @@
+#include "eval/planner_attacker.hpp"
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "plan/controller.hpp"
+#include "ssl_gc_referee_message.pb.h"
+#include "sslkit.pb.h"
+
+namespace sslkit::eval {
+
+namespace {
+constexpr double kChipElevation = 0.7853981633974483;  // [rad] 45 deg, the kicker's chip angle
+
+struct PlannerRun {
+  std::unique_ptr<plan::Controller> ctl;
+  std::uint64_t frame = 0;
+};
+}  // namespace
+
+AttackerFactory make_planner_attackers(const BatchConfig& cfg, const std::string& routines_path) {
+  std::string path = routines_path.empty() ? std::string(SSLKIT_DATA_DIR) + "/routines/routines.json" : routines_path;
+  auto book = std::make_shared<const plan::RoutineBook>(plan::RoutineBook::load(path, cfg.rules));
+  for (const auto& p : cfg.policies)
+    if (p.kind == Policy::Kind::kFixed && book->find(p.routine) < 0)
+      throw UsageError("no routine '" + p.routine + "' in the routine book", path);
+  const RuleSet rules = cfg.rules;
+  return [book, rules](const KickSetup& k, const sim::World&) -> sim::Controller {
+    if (k.policy->kind == Policy::Kind::kPrimitive) return primitive_attacker();
+    plan::OpponentConfig opp;
+    opp.name = k.opponent->name;
+    if (k.policy->kind == Policy::Kind::kFixed) {
+      opp.allow = {k.policy->routine};
+    } else if (k.policy->kind == Policy::Kind::kRandom) {
+      plan::Zone z = plan::classify_zone(k.restart, rules.field);
+      std::vector<std::string> names;
+      for (const auto& r : book->routines)
+        if (r.zone == z) names.push_back(r.name);
+      if (!names.empty()) {
+        Rng rng(k.kick_seed);
+        opp.allow = {names[rng.below(names.size())]};
+      }
+    }
+    plan::ControllerOptions co;
+    co.team = BLUE;
+    co.rules = rules;
+    co.planner.seed = k.kick_seed;
+    // Batch budgets (deterministic node counts): a tenth of the live tool's defaults
+    // per frame, so 1000 kicks fit in minutes; the live tool keeps its own.
+    co.choice_nodes = 10000;
+    co.refine_nodes = 250;
+    auto run = std::make_shared<PlannerRun>();
+    run->ctl = std::make_unique<plan::Controller>(*book, opp, co);
+    return [run, book](const sim::World& w, const sim::RefereeModel& ref, sim::TeamColor, sim::TeamCommands& out) {
+      WorldState ws;
+      w.to_truth(&ws, run->frame++);
+      Referee msg;
+      ref.fill(w.time(), &msg);
+      auto o = run->ctl->step(ws, &msg, w.time());
+      for (const auto& c : o.commands.commands()) {
+        sim::SimCommand sc = sim::SimCommand::local({c.vel_forward(), c.vel_left()}, c.vel_angular());
+        if (c.kick() != KICK_NONE) {
+          sc.kick_speed = c.kick_speed();
+          sc.kick_angle = c.kick() == KICK_CHIP ? kChipElevation : 0.0;
+        }
+        sc.dribbler = c.dribbler();
+        out.set(c.id(), sc);
+      }
+    };
+  };
+}
+
+}  // namespace sslkit::eval
