@@ -88,7 +88,16 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
       Candidate& k = c.cand;
       const Vec2 vr = v - k.robot_vel;
       const Vec2 vk = (k.after.pos - k.before.pos) / std::max(k.after.t - k.before.t, 1e-4) - k.robot_vel;
-      const double ang = std::abs(wrap_angle(angle_of(vr) - angle_of(vk)));
+      // Direction consistency. The candidate pair often spans the kick (partly a
+      // resting ball, partly a moving one), and subtracting a moving kicker's
+      // velocity from it gives a poor direction; the displacement relative to the
+      // kicker from the resting sample to now is the long, reliable baseline.
+      const double ang_pair = std::abs(wrap_angle(angle_of(vr) - angle_of(vk)));
+      const Vec2 rpb = k.robot_pos + k.robot_vel * (k.before.t - k.robot_t);
+      const Vec2 base = (now.pos - k.robot_pos - k.robot_vel * (now.t - k.robot_t)) - (k.before.pos - rpb);
+      const double ang_base =
+          base.norm() > p_.min_travel ? std::abs(wrap_angle(angle_of(vr) - angle_of(base))) : ang_pair;
+      const double ang = std::min(ang_pair, ang_base);
       const Vec2 rp = k.robot_pos + k.robot_vel * (now.t - k.robot_t);
       const Vec2 rpa = k.robot_pos + k.robot_vel * (k.after.t - k.robot_t);
       const bool away = (now.pos - rp).norm() > (k.after.pos - rpa).norm();

@@ -89,10 +89,11 @@ TEST(VisionAccuracy, KicksAndChips) {
   const VisionScore s = run({"flat-kicks", "chips"}, 0.0015, 13, 30);
   EXPECT_EQ(s.nan_values, 0u);
   ASSERT_GE(s.kicks_counted, 4u);
-  EXPECT_GE(s.kick_recall, 0.7);            // bar 99 % (see bench-vision.md)
+  EXPECT_GE(s.kick_recall, 0.85);           // bar 99 %; measured 8/8 here (bench-vision.md)
   EXPECT_LE(s.kick_delay_median, 3.0);      // bar 2 frames
   EXPECT_LE(s.flats_called_chip, 1u + s.flats_counted / 10);  // bar 1 %
   // Chip classification is the weakest part (bar 95 %; measured 1/3 .. 3/4, bench-vision.md):
   // this only guards that chips are recognised at all.
   EXPECT_GE(s.chips_correct, 1u);
 }
+

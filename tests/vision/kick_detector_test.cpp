@@ -74,3 +74,41 @@ TEST(VisionKickDetector, NoKickFromNoiseOrDribbling) {
   }
   EXPECT_EQ(det.stats().kicks, 0u);
 }
+
+// A robot driving into a resting ball and kicking it while moving (camera-seams
+// and moving scenarios): the candidate pair spans the kick and its direction
+// relative to the kicker is poor, so the confirmation must use the long baseline.
+TEST(VisionKickDetector, DetectsKickFromMovingRobot) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  int detected = 0, total = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Rng rng(300 + trial);
+    KickDetector det(KickDetectorParams{});
+    const double v_robot = 0.7 + 0.07 * trial;  // 0.7 .. 2.7 m/s
+    const double kick = 3.0 + 0.05 * trial;     // relative to the robot [m/s]
+    const double heading = rng.uniform(-3, 3);
+    const Vec2 h = unit(heading);
+    const double t_kick = 1.0 + rng.uniform(0, dt);
+    const Vec2 ball0(0.3, -0.2);
+    // The robot's front reaches the resting ball at t_kick.
+    // It drives at an angle to its heading (the ball leaves neither along its motion nor along h).
+    const Vec2 drive = v_robot * unit(heading + (trial % 2 ? 0.7 : -0.7));
+    const Vec2 robot_at_kick = ball0 - 0.1 * h;
+    const FlatBall ball = FlatBall::kicked(ball0, drive + kick * h, m);
+    bool found = false;
+    for (double t = 0.6; t < 1.2 && !found; t += dt) {
+      FusedRobot r = kicker_at(robot_at_kick + drive * (t - t_kick), heading, t)[0];
+      r.state.vel = drive;
+      const Vec2 truth = t < t_kick ? ball0 : ball.pos_at(t - t_kick);
+      if (auto ev = det.observe(0, t, truth + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)), {r})) {
+        EXPECT_GT(ev->t_detect, t_kick - 1e-9);
+        EXPECT_LE((ev->t_detect - t_kick) / dt, 4.0);
+        found = true;
+      }
+    }
+    ++total;
+    detected += found;
+  }
+  EXPECT_GE(detected, total - 1);  // measured: all
+}
