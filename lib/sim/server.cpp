@@ -16,6 +16,7 @@
 #include "grSim_Robotstatus.pb.h"
 #include "io/endpoint.hpp"
 #include "io/udp.hpp"
+#include "sim/controllers.hpp"
 #include "sim/episode.hpp"
 #include "ssl_gc_referee_message.pb.h"
 #include "ssl_simulation_control.pb.h"
@@ -28,6 +29,7 @@ namespace sslkit::sim {
 namespace {
 
 constexpr double kRpmOn = 1.0;  // [rpm] dribbler_speed above this counts as on
+constexpr std::uint64_t kDefenceEvery = 10;  // [steps] the defence controller's period (10 ms, as Episode)
 
 // Wire floats to SI doubles.
 inline double d(float f) { return static_cast<double>(f); }
@@ -66,6 +68,39 @@ struct Server::Impl {
   sockaddr_in grsim_peer[2]{};
   bool has_peer[2] = {false, false};
   std::uint32_t kicked_flat[2] = {0, 0}, kicked_chip[2] = {0, 0};  // bit per robot id, this step
+  // free_kick mode: the opponents' controller (the kickers come from the network only).
+  bool free_kick = false;
+  TeamColor kicking = TeamColor::kBlue;
+  Controller defence;
+  TeamCommands defence_cmds;
+  std::vector<Vec2> start_pos;  // per robot index, at setup
+  FreeKickResult result;
+
+  // Runs the opponents' controller and applies its commands (as Episode::control does).
+  void control_defence() {
+    TeamColor def = opponent(kicking);
+    defence_cmds.set_mask = 0;
+    defence(*world, *referee, def, defence_cmds);
+    for (std::uint32_t id = 0; id < kMaxRobotsPerTeam; ++id) {
+      if (!(defence_cmds.set_mask & (1u << id))) continue;
+      int i = world->find(def, id);
+      if (i >= 0) world->set_command(i, defence_cmds.cmd[id]);
+    }
+  }
+
+  void finish_free_kick() {
+    FreeKickResult& r = result;
+    r.outcome = referee->outcome() == Outcome::kNone ? Outcome::kTimeout : referee->outcome();
+    r.duration = world->time();
+    r.time_to_kick = referee->in_play_time() > 0 ? referee->in_play_time() - referee->free_kick_time() : 0;
+    r.kicker_id = referee->kicker() >= 0 ? static_cast<int>(world->robot(referee->kicker()).id) : -1;
+    for (std::size_t i = 0; i < start_pos.size() && i < world->robots().size(); ++i) {
+      const SimRobot& b = world->robots()[i];
+      if (b.team == kicking) r.kickers_moved = std::max(r.kickers_moved, (b.pos - start_pos[i]).norm());
+    }
+    r.score_blue = referee->score(TeamColor::kBlue);
+    r.score_yellow = referee->score(TeamColor::kYellow);
+  }
 
   int robot(TeamColor team, std::uint32_t id) { return world->find(team, id); }
 
@@ -246,17 +281,40 @@ Server::Server(const ServerOptions& opt) : impl_(new Impl) {
   WorldConfig wc;
   wc.rules = s.rules;
   s.world = std::make_unique<World>(wc);
+  if (!opt.free_kick.empty() && opt.free_kick != "blue" && opt.free_kick != "yellow")
+    throw UsageError("unknown team '" + opt.free_kick + "' (use blue or yellow)", "--free-kick");
+  s.free_kick = !opt.free_kick.empty();
+  s.kicking = opt.free_kick == "yellow" ? TeamColor::kYellow : TeamColor::kBlue;
   RefereeConfig rc;
   rc.rules = s.rules;
-  rc.force_start = true;
-  rc.stop_duration = 1.0;
   rc.epoch_ns = s.epoch_ns;
+  if (s.free_kick) {
+    rc.kicking_team = s.kicking;
+    rc.episode_timeout = opt.free_kick_timeout;
+  } else {
+    rc.force_start = true;
+    rc.stop_duration = 1.0;
+  }
   s.referee = std::make_unique<RefereeModel>(rc);
   s.rig = std::make_unique<CameraRig>(s.rules.field, opt.camera, opt.seed, 0.0, s.epoch_ns);
-  // grSim's start: both teams in two rows on their own halves, the ball at the centre.
   int n = std::clamp(opt.robots_per_team > 0 ? opt.robots_per_team : s.rules.robots_per_team, 0, kMaxRobotsPerTeam);
   const Field& f = s.rules.field;
-  for (int t = 0; t < 2; ++t) {
+  if (s.free_kick) {
+    // The evaluator's free-kick start (lib/sim/episode), seeded; the defence is the default one.
+    const Vec2 b = opt.free_kick_ball;
+    if (!(std::abs(b.x()) < f.half_length() && std::abs(b.y()) < f.half_width()))
+      throw UsageError("ball spot outside the field", "--ball");
+    FreeKickSetup fs;
+    fs.kicking = s.kicking;
+    fs.ball = b;
+    fs.attackers = fs.defenders = n;
+    Rng rng(opt.seed);
+    setup_free_kick(*s.world, *s.referee, fs, rng);
+    s.defence = make_defender();
+    for (const SimRobot& r : s.world->robots()) s.start_pos.push_back(r.pos);
+  }
+  // grSim's start: both teams in two rows on their own halves, the ball at the centre.
+  for (int t = 0; t < 2 && !s.free_kick; ++t) {
     double side = t == 0 ? -1 : 1;  // blue on the negative half
     for (int i = 0; i < n; ++i) {
       double x = side * (0.5 + 0.6 * (i % 2) + f.half_length() * 0.3 * (i / 6));
@@ -264,7 +322,7 @@ Server::Server(const ServerOptions& opt) : impl_(new Impl) {
       s.world->add_robot(static_cast<TeamColor>(t), static_cast<std::uint32_t>(i), {x, y}, t == 0 ? 0.0 : kPi);
     }
   }
-  s.world->teleport_ball(Vec3::Zero());
+  if (!s.free_kick) s.world->teleport_ball(Vec3::Zero());
   s.vision_out = open_out(opt.vision, "--vision");
   s.referee_out = open_out(opt.referee, "--referee");
   s.grsim_in = open_in(opt.grsim, "--grsim");
@@ -279,6 +337,7 @@ Server::~Server() { delete impl_; }
 
 ServerStats Server::stats() const { return impl_->stats; }
 const World& Server::world() const { return *impl_->world; }
+FreeKickResult Server::free_kick_result() const { return impl_->result; }
 
 void Server::run() {
   Impl& s = *impl_;
@@ -332,6 +391,7 @@ void Server::run() {
     }
     // Step up to the target (at most 50 ms of simulated time per round, so sockets stay served).
     for (int k = 0; k < 50 && w.time() + w.dt() <= target + 1e-12; ++k) {
+      if (s.free_kick && s.stats.steps % kDefenceEvery == 0) s.control_defence();
       w.step();
       ++s.stats.steps;
       s.referee->update(w);
@@ -360,9 +420,12 @@ void Server::run() {
       }
       s.send_status();
       s.kicked_flat[0] = s.kicked_flat[1] = s.kicked_chip[0] = s.kicked_chip[1] = 0;
+      if (s.free_kick && s.referee->ended()) break;
       if (s.opt.duration > 0 && w.time() >= s.opt.duration - 1e-9) break;
     }
+    if (s.free_kick && s.referee->ended()) break;
   }
+  if (s.free_kick) s.finish_free_kick();
 }
 
 }  // namespace sslkit::sim

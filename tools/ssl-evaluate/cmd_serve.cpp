@@ -1,11 +1,13 @@
 // ssl-evaluate serve: a live simulator on loopback speaking grSim's UDP protocols
 // (vision, referee, grSim commands, the SSL simulation protocol). Logic: lib/sim/server.
+#include <cstdio>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
 #include "core/cli.hpp"
 #include "core/diag.hpp"
+#include "core/error.hpp"
 #include "core/signals.hpp"
 #include "sim/server.hpp"
 
@@ -18,7 +20,17 @@ struct ServeArgs {
   bool no_referee = false;
   bool verbose = false;
   double noise_mm = -1;
+  std::string ball;  // "X,Y" [m]
 };
+
+// "X,Y" in metres.
+Vec2 parse_ball(const std::string& text) {
+  double x = 0, y = 0;
+  char comma = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) != 3 || comma != ',')
+    throw UsageError("expected X,Y in metres, got '" + text + "'", "--ball");
+  return {x, y};
+}
 }  // namespace
 
 Command add_serve(CLI::App& parent) {
@@ -31,7 +43,13 @@ Command add_serve(CLI::App& parent) {
       "Referee (STOP, then FORCE_START). Commands come in as grSim_Packet on 20011 (Robots_Status\n"
       "answers go to the sender's address, ports 30011/30012) and as the SSL simulation protocol\n"
       "(SimulatorCommand on 10300, RobotControl on 10301 blue / 10302 yellow, with responses).\n"
-      "Multicast is sent on 127.0.0.1 with TTL 0 unless an address says ?iface=.");
+      "Multicast is sent on 127.0.0.1 with TTL 0 unless an address says ?iface=.\n"
+      "--free-kick TEAM: one free kick instead of free play (the evaluator's setup, lib/sim): STOP,\n"
+      "DIRECT_FREE for TEAM, ball in play, end. The other team plays the default defence; TEAM's\n"
+      "robots move only by the commands that arrive. At the end one line goes to stdout:\n"
+      "  outcome=goal team=blue duration=7.412 time_to_kick=3.050 kicker=0 moved=2.315 robot_control=431\n"
+      "(duration [s] since the first STOP, moved [m]: the farthest any TEAM robot got from its start).\n"
+      "Example: ssl-evaluate serve --free-kick blue --ball 1.5,-1 --seed 3 --duration 30");
   auto& o = a->opt;
   app->add_option("--vision", o.vision, "vision output endpoint (udp://GROUP_OR_HOST:PORT)")->capture_default_str();
   app->add_option("--referee", o.referee, "referee output endpoint")->capture_default_str();
@@ -59,15 +77,38 @@ Command add_serve(CLI::App& parent) {
   app->add_option("--noise", a->noise_mm, "position noise sigma for ball and robots [mm]")->check(CLI::NonNegativeNumber);
   app->add_option("--miss", o.camera.miss_ball, "probability a visible ball is missed per frame")->check(CLI::Range(0.0, 1.0));
   app->add_option("--ghost", o.camera.ghost_ball, "probability of a false ball per frame")->check(CLI::Range(0.0, 1.0));
+  app->add_option("--free-kick", o.free_kick, "run one free kick for this team (blue|yellow), print its outcome, exit")
+      ->check(CLI::IsMember({"blue", "yellow"}));
+  app->add_option("--ball", a->ball, "free kick: ball spot X,Y [m] (default 1,1)");
+  app->add_option("--kick-timeout", o.free_kick_timeout, "free kick: episode ends this long after DIRECT_FREE [s]")
+      ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
   app->add_flag("-v,--verbose", a->verbose, "print packet counts at the end");
   c.run = [a] {
     sim::ServerOptions opt = a->opt;
     if (a->realtime) opt.speed = 1.0;
     if (a->no_referee) opt.referee.clear();
     if (a->noise_mm >= 0) opt.camera.sigma_ball = opt.camera.sigma_robot = a->noise_mm * 1e-3;
+    if (!a->ball.empty()) {
+      if (opt.free_kick.empty()) throw UsageError("--ball needs --free-kick", "--ball");
+      opt.free_kick_ball = parse_ball(a->ball);
+    }
     install_signal_handlers();
     sim::Server server(opt);
     server.run();
+    int rc = 0;
+    if (!opt.free_kick.empty()) {
+      if (stop_requested()) {
+        note("interrupted before the free kick ended");
+        rc = 1;
+      } else {
+        auto r = server.free_kick_result();
+        std::printf("outcome=%s team=%s duration=%.3f time_to_kick=%.3f kicker=%d moved=%.3f robot_control=%llu\n",
+                    sim::outcome_name(r.outcome), opt.free_kick.c_str(), r.duration, r.time_to_kick, r.kicker_id,
+                    r.kickers_moved, static_cast<unsigned long long>(server.stats().robot_control_packets));
+        std::fflush(stdout);
+      }
+    }
     if (a->verbose) {
       auto s = server.stats();
       std::ostringstream line;
@@ -76,7 +117,7 @@ Command add_serve(CLI::App& parent) {
            << " robot control, " << s.bad_packets << " bad";
       note(line.str());
     }
-    return 0;
+    return rc;
   };
   return c;
 }
