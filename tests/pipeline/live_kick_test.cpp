@@ -63,6 +63,44 @@ std::map<std::string, std::string> fields(const std::string& line) {
   return f;
 }
 
+// Runs a shell command, returns its stdout (and stderr) and exit status.
+std::string run(const std::string& cmd, int* status) {
+  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  if (!p) return out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  int st = ::pclose(p);
+  *status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+  return out;
+}
+
+const std::set<std::string> kOutcomes = {"goal", "own_goal", "invalid_goal", "out", "possession_lost",
+                                         "double_touch", "timeout", "placement_failed"};
+
+// The baseline for "our robots moved": with nobody sending commands, the kickers stay put
+// (only the defence moves), and the referee model still ends the episode with an outcome.
+TEST(PipelineLiveKick, ServeAloneEndsAndOurRobotsStayPut) {
+  if (!loopback_multicast_works()) GTEST_SKIP() << "multicast on 127.0.0.1 is unavailable here";
+  const int base = 47000 + (::getpid() % 300) * 10;
+  auto port = [&](int k) { return std::to_string(base + k); };
+  int status = -1;
+  std::string out = run(std::string(SSLKIT_TOOLS_DIR) + "/ssl-evaluate serve --free-kick blue --speed 0 --duration 30" +
+                            " --vision udp://224.5.23.2:" + port(0) + " --referee udp://224.5.23.1:" + port(1) +
+                            " --grsim-port udp://127.0.0.1:" + port(2) + " --control-port udp://127.0.0.1:" + port(3) +
+                            " --blue-port udp://127.0.0.1:" + port(4) + " --yellow-port udp://127.0.0.1:" + port(5),
+                        &status);
+  ASSERT_EQ(status, 0) << out;
+  auto at = out.find("outcome=");
+  ASSERT_NE(at, std::string::npos) << out;
+  auto f = fields(out.substr(at, out.find('\n', at) - at));
+  EXPECT_TRUE(kOutcomes.count(f["outcome"])) << out;
+  EXPECT_LT(std::stod(f["duration"]), 30.0) << "the referee model ends the episode, not the cap";
+  EXPECT_EQ(f["robot_control"], "0");
+  EXPECT_LT(std::stod(f["moved"]), 0.2) << out;
+  EXPECT_EQ(f["kicker"], "-1");
+}
+
 TEST(PipelineLiveKick, OutcomeComesBackAndOurRobotsMove) {
   if (!loopback_multicast_works()) GTEST_SKIP() << "multicast on 127.0.0.1 is unavailable here";
   const std::string tools = SSLKIT_TOOLS_DIR;
@@ -85,9 +123,7 @@ TEST(PipelineLiveKick, OutcomeComesBackAndOurRobotsMove) {
   auto at = out.find("outcome=");
   ASSERT_NE(at, std::string::npos) << out;
   auto f = fields(out.substr(at, out.find('\n', at) - at));
-  const std::set<std::string> known = {"goal", "own_goal", "invalid_goal", "out", "possession_lost",
-                                       "double_touch", "timeout", "placement_failed"};
-  EXPECT_TRUE(known.count(f["outcome"])) << out;
+  EXPECT_TRUE(kOutcomes.count(f["outcome"])) << out;
   EXPECT_EQ(f["team"], "blue");
   EXPECT_GT(std::stod(f["duration"]), 2.0) << "the episode starts with 2 s of STOP";
   // Our robots move only by the RobotControl packets the pipeline sent.
