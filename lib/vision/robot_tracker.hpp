@@ -15,9 +15,12 @@ struct RobotTrackerParams {
   double sigma_pos = 0.0015;     // measurement noise, standard deviation [m]
   double sigma_orient = 0.01;    // measurement noise, standard deviation [rad]
   double sigma_acc = 4.0;        // white-noise acceleration, standard deviation [m/s^2]
-  double sigma_alpha = 5.0;      // white-noise angular acceleration, std. dev. [rad/s^2]
+  // Orientation process noise, tuned on ssl-evaluate generate (5 scenarios x 60 s, seeds 1
+  // and 2, 10 mrad input noise): sigma_alpha 5 -> 2 rad/s^2 and the manoeuvre value 60 -> 120
+  // rad/s^2 took the orientation RMSE from 7.60 / 7.57 to 7.3-7.4 mrad (bench-vision.md).
+  double sigma_alpha = 2.0;      // white-noise angular acceleration, std. dev. [rad/s^2]
   double sigma_acc_maneuver = 10.0;    // ... in a step whose innovation shows a manoeuvre [m/s^2]
-  double sigma_alpha_maneuver = 60.0;  // ... [rad/s^2]
+  double sigma_alpha_maneuver = 120.0; // ... [rad/s^2]
   double maneuver_sigmas = 2.5;  // innovation beyond this many predicted sigmas: manoeuvre [1]
   double init_sigma_vel = 1.0;   // initial velocity uncertainty [m/s]
   double init_sigma_omega = 5.0; // initial angular-velocity uncertainty [rad/s]

@@ -72,7 +72,7 @@ TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
   EXPECT_EQ(s.id_swaps, 0u);
   EXPECT_GT(s.robot_pos.n, 10000u);
   EXPECT_LT(s.robot_pos.rmse, 0.0025);      // bar 2 mm
-  EXPECT_LT(s.robot_orient.rmse, 0.009);    // bar 6 mrad (see bench-vision.md for the measured value)
+  EXPECT_LT(s.robot_orient.rmse, 0.008);    // bar 6 mrad; measured 7.0 here (bench-vision.md: 7.4)
   EXPECT_GE(rmse(s, "static"), 0.0);
   EXPECT_LT(rmse(s, "static"), 0.004);      // bar 3 mm
   EXPECT_LT(rmse(s, "rolling"), 0.004);     // bar 3 mm
