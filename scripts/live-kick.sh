@@ -47,11 +47,13 @@ trap 'exit 130' INT TERM
 serve_pid=$!
 
 # The pipeline: each stage in the background so its pid can be stopped by id.
-mkfifo "$tmp/world" "$tmp/cmds"
+mkfifo "$tmp/world" "$tmp/plan" "$tmp/cmds"
 "$bin/ssl-vision-fuse" --in "udp://224.5.23.2:$vision" --referee "udp://224.5.23.1:$referee" \
   >"$tmp/world" 2>"$tmp/fuse.err" &
 pipe_pids+=($!)
-"$bin/ssl-plan-freekick" --team blue --seed "$seed" <"$tmp/world" 2>"$tmp/plan.err" | tee "$records" >"$tmp/cmds" &
+"$bin/ssl-plan-freekick" --team blue --seed "$seed" <"$tmp/world" >"$tmp/plan" 2>"$tmp/plan.err" &
+pipe_pids+=($!)
+tee "$records" <"$tmp/plan" >"$tmp/cmds" &  # the plan records, kept for inspection
 pipe_pids+=($!)
 "$bin/ssl-radio" --out "simctl://127.0.0.1:$blue" --team blue <"$tmp/cmds" >/dev/null 2>"$tmp/radio.err" &
 pipe_pids+=($!)
