@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make demo`: the Table 1 experiment (SRC 2017 paper) as one command, then a
-# defence model fitted from a simulated log cut with ssl-logcut, then (when all
-# tools exist) one live free kick through the shell pipeline.
+# defence model fitted from a simulated log cut with ssl-logcut, then one live
+# free kick through the real shell pipeline (scripts/live-kick.sh).
 # Usage: scripts/demo.sh BUILD_DIR
 # It prints plainly what this build cannot run yet; it never fakes output.
 set -euo pipefail
@@ -33,7 +33,7 @@ start=$(date +%s.%N)
   --json "$OUT/report.json" --md "$OUT/report.md" --svg "$OUT/report.svg"
 end=$(date +%s.%N)
 printf 'wall time: %.1f s on %s cores; report.json, report.md, report.svg in %s\n' \
-  "$(echo "$end - $start" | bc)" "$(nproc)" "$OUT"
+  "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$(nproc)" "$OUT"
 
 say "2. A defence model fitted from a log: simulate, cut the free kicks with ssl-logcut, fit"
 "$BIN/ssl-evaluate" generate --scenario free-kick --rules 2017 --cameras 4 --seed 7 -o "$OUT/kick.log" >/dev/null
@@ -45,17 +45,10 @@ if "$BIN/ssl-evaluate" fit "$OUT/kicks.log" --team yellow --name sim-yellow -o "
 fi
 
 say "3. One live free kick through the shell pipeline (loopback, non-default ports)"
-live_ok=1
-for t in ssl-vision-fuse ssl-plan-freekick ssl-radio; do
-  if ! "$BIN/$t" --help >/dev/null 2>&1; then live_ok=0; missing+=("$t"); fi
-done
-if ! "$BIN/ssl-evaluate" serve --help >/dev/null 2>&1; then live_ok=0; missing+=("ssl-evaluate serve"); fi
-if [ "$live_ok" = 1 ]; then
-  echo "NOT WIRED YET: the live kick needs the serve/fuse/plan/radio options agreed between the tools;"
-  echo "this demo does not run it yet (no output is faked)."
-  missing+=("live pipeline step of the demo")
-else
-  echo "NOT AVAILABLE YET: ${missing[*]}"
+echo "ssl-evaluate serve --free-kick blue  +  ssl-vision-fuse | ssl-plan-freekick --team blue | ssl-radio --out simctl://..."
+if ! scripts/live-kick.sh "$BUILD" --seed 1 --timeout 60 --records "$OUT/live-plan.jsonl"; then
+  echo "the live free kick did not report an outcome (see the messages above)"
+  missing+=("a live free-kick outcome")
 fi
 
 if [ "${#missing[@]}" -gt 0 ]; then
