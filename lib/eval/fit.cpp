@@ -88,7 +88,7 @@ class Collector : public logcut::SegmentSink {
     take(1, d.robots_blue());
     double best = -1;
     for (const auto& b : d.balls())
-      if (b.confidence() > best) best = b.confidence(), ball_ = {Vec2(mm_to_m(b.x()), mm_to_m(b.y())), t};
+      if (double{b.confidence()} > best) best = b.confidence(), ball_ = {Vec2(mm_to_m(b.x()), mm_to_m(b.y())), t};
     if (next_sample_ < 0) next_sample_ = t;
     while (t >= next_sample_) {
       sample(next_sample_);
@@ -441,7 +441,7 @@ void fit_reaction(const std::vector<FitSegment>& segs, plan::DefenseSetup::React
         return bd / std::max(1e-6, s.reaction[k].t - s.reaction[k - 1].t);
       };
       for (const Vec2& p : s.reaction[i + 1].defenders) {
-        Vec2 q1, q0;
+        Vec2 q1 = Vec2::Zero(), q0 = Vec2::Zero();
         double v1 = speed_of(i + 1, p, &q1);
         double v0 = speed_of(i, q1, &q0);
         double dt = s.reaction[i + 1].t - s.reaction[i - 1].t;

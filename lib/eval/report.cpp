@@ -293,11 +293,15 @@ Report merge_reports(const std::vector<Report>& parts, const std::vector<std::st
 
 namespace {
 
+// Callers pass literal formats with one double conversion; the check cannot see through.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
 std::string fmt(const char* f, double a) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, a);
   return buf;
 }
+#pragma GCC diagnostic pop
 
 std::string pct(double p) { return fmt("%.1f", p * 100.0); }
 
@@ -308,9 +312,15 @@ std::string pad(const std::string& s, std::size_t w, bool right = false) {
 
 std::string coverage_note(const Report& r) {
   if (r.coverage.count == 1) return "";
+  // Appended piece by piece: `" " + std::to_string(k)` trips GCC 12's -Wrestrict false positive.
   std::string s = "shards";
-  for (auto k : r.coverage.present) s += " " + std::to_string(k);
-  return s + " of " + std::to_string(r.coverage.count);
+  for (auto k : r.coverage.present) {
+    s += ' ';
+    s += std::to_string(k);
+  }
+  s += " of ";
+  s += std::to_string(r.coverage.count);
+  return s;
 }
 
 std::string config_line(const Report& r) {

@@ -43,12 +43,12 @@ Controller::View Controller::view(const WorldState& world, const Referee* ref) c
   if (ref && ref->has_blue_team_on_positive_half())
     mirror = (opt_.team == BLUE) == ref->blue_team_on_positive_half();
   const double sgn = mirror ? -1.0 : 1.0;
-  auto P = [&](const Vector2& p) { return Vec2(sgn * p.x(), sgn * p.y()); };
+  auto P = [&](const Vector2& p) { return Vec2(sgn * double{p.x()}, sgn * double{p.y()}); };
   if (world.balls_size() > 0) {
     const BallState& b = world.balls(0);
-    v.s.ball = Vec2(sgn * b.pos().x(), sgn * b.pos().y());
+    v.s.ball = Vec2(sgn * double{b.pos().x()}, sgn * double{b.pos().y()});
     v.ball3 = Vec3(v.s.ball.x(), v.s.ball.y(), b.pos().z());
-    v.ball_vel3 = Vec3(sgn * b.vel().x(), sgn * b.vel().y(), b.vel().z());
+    v.ball_vel3 = Vec3(sgn * double{b.vel().x()}, sgn * double{b.vel().y()}, b.vel().z());
   }
   int goalie_id = -1;
   if (ref) {
@@ -72,7 +72,7 @@ Controller::View Controller::view(const WorldState& world, const Referee* ref) c
       Robot& d = dst[static_cast<std::size_t>(n++)];
       d.pos = P(r->pos());
       d.vel = P(r->vel());
-      d.theta = wrap_angle(r->orientation() + (mirror ? kPi : 0.0));
+      d.theta = wrap_angle(double{r->orientation()} + (mirror ? kPi : 0.0));
       d.id = r->id().id();
       ids.push_back(d.id);
     }

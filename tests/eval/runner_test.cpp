@@ -39,7 +39,7 @@ BatchConfig config(std::uint64_t seed, std::uint32_t kicks) {
   c.kicks = kicks;
   for (std::string n : {"wall-heavy", "zonal", "deep-goalie"}) {
     nlohmann::json j = {{"name", n}};
-    c.opponents.push_back({n, "test", j, content_hash(j)});
+    c.opponents.push_back({n, "test", j, content_hash(j), nullptr});
   }
   c.policies = Policy::parse_list("primitive,planner,fixed:near-post");
   return c;

@@ -70,13 +70,13 @@ struct Sim {
       for (auto& r : *world.mutable_robots()) {
         if (r.id().team() != cmds.team() || r.id().id() != c.id()) continue;
         double th = r.orientation();
-        Vec2 v(std::cos(th) * c.vel_forward() - std::sin(th) * c.vel_left(),
-               std::sin(th) * c.vel_forward() + std::cos(th) * c.vel_left());
+        const double fwd = c.vel_forward(), left = c.vel_left();
+        Vec2 v(std::cos(th) * fwd - std::sin(th) * left, std::sin(th) * fwd + std::cos(th) * left);
         r.mutable_vel()->set_x(static_cast<float>(v.x()));
         r.mutable_vel()->set_y(static_cast<float>(v.y()));
-        r.mutable_pos()->set_x(static_cast<float>(r.pos().x() + v.x() * dt));
-        r.mutable_pos()->set_y(static_cast<float>(r.pos().y() + v.y() * dt));
-        r.set_orientation(static_cast<float>(wrap_angle(th + c.vel_angular() * dt)));
+        r.mutable_pos()->set_x(static_cast<float>(double{r.pos().x()} + v.x() * dt));
+        r.mutable_pos()->set_y(static_cast<float>(double{r.pos().y()} + v.y() * dt));
+        r.set_orientation(static_cast<float>(wrap_angle(th + double{c.vel_angular()} * dt)));
         Vec2 p(r.pos().x(), r.pos().y());
         if (c.kick() != KICK_NONE && (p - ball).norm() < 0.14 && ball_vel.norm() < 0.1)
           ball_vel = unit(r.orientation()) * c.kick_speed() * (c.kick() == KICK_CHIP ? 0.7 : 1.0);
@@ -146,9 +146,9 @@ Trace run(const RuleSet& rules, bool blue_positive) {
     }
     if (getenv("CTL_DEBUG") && f % 10 == 0) {
       const auto& w = sim.world;
-      std::fprintf(stderr, "f %d phase %s ball %.2f %.2f", f, ctl.phase(), w.balls(0).pos().x(), w.balls(0).pos().y());
-      for (const auto& c : out.commands.commands()) if (c.kick() != KICK_NONE) std::fprintf(stderr, " KICK id %u %.2f", c.id(), c.kick_speed());
-      for (const auto& rb : w.robots()) if (rb.id().team() == BLUE && rb.id().id() == 1) std::fprintf(stderr, " k %.2f %.2f th %.2f", rb.pos().x(), rb.pos().y(), rb.orientation());
+      std::fprintf(stderr, "f %d phase %s ball %.2f %.2f", f, ctl.phase(), double{w.balls(0).pos().x()}, double{w.balls(0).pos().y()});
+      for (const auto& c : out.commands.commands()) if (c.kick() != KICK_NONE) std::fprintf(stderr, " KICK id %u %.2f", c.id(), double{c.kick_speed()});
+      for (const auto& rb : w.robots()) if (rb.id().team() == BLUE && rb.id().id() == 1) std::fprintf(stderr, " k %.2f %.2f th %.2f", double{rb.pos().x()}, double{rb.pos().y()}, double{rb.orientation()});
       if (ctl.decision().valid) std::fprintf(stderr, " %s %s", ctl.decision().routine_name.c_str(), ctl.decision().branch_names.size() > 1 ? ctl.decision().branch_names[1].c_str() : "");
       std::fprintf(stderr, "\n");
     }
@@ -211,7 +211,9 @@ TEST(PlanController, DefendsTheirFreeKickWithLegalPositions) {
   // Everybody settled outside the keep-out circle.
   Vec2 ball(-2.0, 1.0);
   for (const auto& r : sim.world.robots())
-    if (r.id().team() == BLUE) EXPECT_GT((Vec2(r.pos().x(), r.pos().y()) - ball).norm(), 0.5);
+    if (r.id().team() == BLUE) {
+      EXPECT_GT((Vec2(r.pos().x(), r.pos().y()) - ball).norm(), 0.5);
+    }
 }
 
 TEST(PlanController, NoRefereeMeansStandStill) {

@@ -157,7 +157,9 @@ TEST(PlanFreeKick, ChoosesALegalBranchAndExplainsIt) {
   double sum = 0;
   for (const auto& o : d.outcomes) sum += o.p;
   EXPECT_NEAR(sum, 1.0, 1e-6);
-  if (d.is_kick) EXPECT_LE(d.kick.speed, su.rules.max_ball_speed + 1e-9);
+  if (d.is_kick) {
+    EXPECT_LE(d.kick.speed, su.rules.max_ball_speed + 1e-9);
+  }
 }
 
 TEST(PlanFreeKick, SameSeedSameDecisionDifferentSeedStillLegal) {
@@ -210,8 +212,9 @@ TEST(PlanRules, NoChosenBranchBreaksTheSpeedCapEvenWhenFasterIsBetter) {
   Decision d = pl.decide(s, 0);
   ASSERT_TRUE(d.valid);
   for (const Action& a : d.branch)
-    if (a.task == kShoot || a.task == kKickTo || a.task == kKick)
+    if (a.task == kShoot || a.task == kKickTo || a.task == kKick) {
       EXPECT_LE(pl.domain().kick_of(a, s).speed, 6.5 + 1e-9) << pl.domain().name(a, s);
+    }
   // And the raw race does prefer the faster shot, so the rule is what decides.
   Kick fast{s.ball, Vec2(su.rules.field.half_length(), -0.3), 8.0, false};
   Kick slow{s.ball, Vec2(su.rules.field.half_length(), -0.3), 6.5, false};
@@ -340,7 +343,9 @@ TEST(PlanFreeKick, InterceptionRiskChangesTheChoice) {
   Decision blocked = pl.decide(s, 0);
   ASSERT_TRUE(blocked.valid);
   EXPECT_LT(blocked.value, open.value - 100);
-  if (blocked.first.task == kPass) EXPECT_LT(blocked.outcomes[0].p, 0.2);
+  if (blocked.first.task == kPass) {
+    EXPECT_LT(blocked.outcomes[0].p, 0.2);
+  }
 }
 
 }  // namespace
