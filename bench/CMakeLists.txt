@@ -23,5 +23,6 @@ sslkit_bench(bench_logcut SOURCES logcut_bench.cpp DEPS sslkit_logcut)
 sslkit_bench(bench_vision SOURCES vision_bench.cpp DEPS sslkit_vision sslkit_sim)
 sslkit_bench(bench_plan SOURCES plan_bench.cpp DEPS sslkit_plan)
 target_compile_definitions(bench_plan PRIVATE SSLKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_plan PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the tests' scenarios
 # ssl-evaluate run: free kicks per second (fast mode, built-in opponents, 1 vs 2 threads).
 sslkit_bench(bench_eval SOURCES eval_bench.cpp DEPS sslkit_eval)

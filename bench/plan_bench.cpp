@@ -7,6 +7,7 @@
 #include <ctime>
 #include <vector>
 
+#include "plan/fk_fixture.hpp"
 #include "plan/freekick_planner.hpp"
 
 using namespace sslkit;
@@ -19,42 +20,12 @@ const RuleSet& rules() {
   return r;
 }
 const RoutineBook& book() {
-  static RoutineBook b = RoutineBook::load(std::string(SSLKIT_SOURCE_DIR) + "/data/routines/routines.json", rules());
+  static RoutineBook b = RoutineBook::load(fk_test::routines_path(), rules());
   return b;
 }
 
-Robot bot(double x, double y, std::uint32_t id) {
-  Robot r;
-  r.pos = {x, y};
-  r.id = id;
-  return r;
-}
-
-// A Div B corner kick, 6 v 6 (same as the tests' fixture).
-FkState corner() {
-  const Field& f = rules().field;
-  double hl = f.half_length(), hw = f.half_width();
-  FkState s;
-  s.ball = Vec2(hl - 0.2, hw - 0.2);
-  s.n_ours = 6;
-  s.ours[0] = bot(-hl + 0.2, 0, 0);
-  s.ours[1] = bot(s.ball.x() + 0.1, s.ball.y() + 0.05, 1);
-  s.ours[2] = bot(hl - 2.5, 1.0, 2);
-  s.ours[3] = bot(hl - 2.5, -1.0, 3);
-  s.ours[4] = bot(hl - 3.5, 0.0, 4);
-  s.ours[5] = bot(0.0, 0.0, 5);
-  s.n_theirs = 6;
-  s.theirs[0] = bot(hl - 0.2, 0.2, 0);
-  s.theirs[1] = bot(hl - 1.4, 0.7, 1);
-  s.theirs[2] = bot(hl - 1.4, -0.7, 2);
-  s.theirs[3] = bot(s.ball.x() - 0.5, s.ball.y() - 0.45, 3);
-  s.theirs[4] = bot(hl - 2.6, 0.0, 4);
-  s.theirs[5] = bot(0.5, 1.5, 5);
-  s.goalie_theirs = 0;
-  s.holder = s.place_kicker = 1;
-  s.aim = kPi;
-  return s;
-}
+// The tests' Div B corner kick, 6 v 6.
+FkState corner() { return fk_test::corner_state(rules().field); }
 
 void BM_Rollout(benchmark::State& st) {
   FkState s = corner();
