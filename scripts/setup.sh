@@ -11,7 +11,7 @@ packages=(
   clang libclang-rt-14-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-system-arm
-  hyperfine python3
+  hyperfine python3 time
 )
 
 missing=()
