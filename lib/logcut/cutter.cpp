@@ -7,10 +7,6 @@
 
 namespace sslkit::logcut {
 namespace {
-constexpr int kRefereeType = static_cast<int>(LogType::kRefbox2013);
-constexpr int kIndexType = static_cast<int>(LogType::kIndex2021);
-constexpr int kVisionType = static_cast<int>(LogType::kVision2014);
-constexpr int kLegacyType = static_cast<int>(LogType::kVision2010);
 constexpr std::int64_t kForever = INT64_MAX;
 }  // namespace
 

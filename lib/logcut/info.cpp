@@ -11,10 +11,6 @@
 
 namespace sslkit::logcut {
 namespace {
-constexpr int kRefereeType = static_cast<int>(LogType::kRefbox2013);
-constexpr int kIndexType = static_cast<int>(LogType::kIndex2021);
-constexpr int kVisionType = static_cast<int>(LogType::kVision2014);
-constexpr int kLegacyType = static_cast<int>(LogType::kVision2010);
 
 bool is_restart(int command) {
   return command >= 4 && command <= 11;  // kick-offs, penalties, direct and indirect free kicks

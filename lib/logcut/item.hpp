@@ -12,6 +12,13 @@ class Envelope;
 
 namespace sslkit::logcut {
 
+// Log record types as the int32 the container stores (LogRecord::type).
+inline constexpr int kRefereeType = static_cast<int>(LogType::kRefbox2013);
+inline constexpr int kIndexType = static_cast<int>(LogType::kIndex2021);
+inline constexpr int kVisionType = static_cast<int>(LogType::kVision2014);
+inline constexpr int kLegacyType = static_cast<int>(LogType::kVision2010);
+
+
 struct Item {
   // t_ns; type: a log type, or a kind from names.hpp (kKindWorld, ...) for envelope
   // payloads without one; payload: the message bytes as a log would hold them;

@@ -20,10 +20,6 @@
 namespace sslkit::logcut {
 namespace {
 
-constexpr int kRefereeType = static_cast<int>(LogType::kRefbox2013);
-constexpr int kVisionType = static_cast<int>(LogType::kVision2014);
-constexpr int kLegacyType = static_cast<int>(LogType::kVision2010);
-
 // One input: an SSL log read record by record (fast path), or an envelope stream.
 class Input : public ItemSource {
  public:
