@@ -58,6 +58,27 @@ struct Feed {
   }
 };
 
+// A raw pty pair standing in for the base-station link; false if none is available.
+bool open_raw_pty(int& master, int& slave) {
+  termios tio{};
+  cfmakeraw(&tio);
+  return openpty(&master, &slave, nullptr, &tio, nullptr) == 0;
+}
+
+// Reads what the tool wrote to the pty (up to `want` bytes or a 100 ms lull), as a base
+// station that keeps up would; called outside the timed region.
+void drain_pty(int master, std::size_t want) {
+  char b[4096];
+  std::size_t got = 0;
+  while (got < want) {
+    pollfd p{master, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) break;
+    const ssize_t r = ::read(master, b, sizeof b);
+    if (r <= 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+}
+
 // Update + cycle + 4 radio packets + COBS serial framing, no I/O.
 void BM_Radio_EncodeCycle11(benchmark::State& state) {
   Feed feed;
@@ -74,9 +95,7 @@ BENCHMARK(BM_Radio_EncodeCycle11);
 // the timed region after every cycle, as a base station keeps up with 60-200 Hz.
 void BM_Radio_EncodeSendSerialPty11(benchmark::State& state) {
   int master = -1, slave = -1;
-  termios tio{};
-  cfmakeraw(&tio);
-  if (openpty(&master, &slave, nullptr, &tio, nullptr) != 0) {
+  if (!open_raw_pty(master, slave)) {
     state.SkipWithError("openpty failed");
     return;
   }
@@ -85,18 +104,10 @@ void BM_Radio_EncodeSendSerialPty11(benchmark::State& state) {
     Feed feed;
     std::uint8_t expect[kMaxPacketsPerCycle * kSerialFrameMax];
     const std::size_t per_cycle = SerialTransport::frame_cycle(feed.next(), expect, sizeof expect);
-    char b[4096];
     for (auto _ : state) {
       t.send(feed.next());
       state.PauseTiming();
-      std::size_t got = 0;
-      while (got < per_cycle) {
-        pollfd p{master, POLLIN, 0};
-        if (::poll(&p, 1, 100) <= 0) break;
-        const ssize_t r = ::read(master, b, sizeof b);
-        if (r <= 0) break;
-        got += static_cast<std::size_t>(r);
-      }
+      drain_pty(master, per_cycle);
       state.ResumeTiming();
     }
     state.counters["dropped"] = static_cast<double>(t.tx_dropped());
@@ -112,9 +123,7 @@ BENCHMARK(BM_Radio_EncodeSendSerialPty11);
 // end-to-end figure (radio_latency) adds on top is the kernel's pipe/pty wake-ups.
 void BM_Radio_CommandToPty11(benchmark::State& state) {
   int master = -1, slave = -1;
-  termios tio{};
-  cfmakeraw(&tio);
-  if (openpty(&master, &slave, nullptr, &tio, nullptr) != 0) {
+  if (!open_raw_pty(master, slave)) {
     state.SkipWithError("openpty failed");
     return;
   }
@@ -135,7 +144,6 @@ void BM_Radio_CommandToPty11(benchmark::State& state) {
     Sender sender{SenderConfig{}};
     sslkit::Envelope env;
     std::int64_t now = 0;
-    char b[4096];
     for (auto _ : state) {
       if (binary ? !env.ParseFromString(pb) : !sslkit::envelope_from_json(line, env)) {
         state.SkipWithError("bad json");
@@ -145,14 +153,7 @@ void BM_Radio_CommandToPty11(benchmark::State& state) {
       sender.update(env.commands(), now);
       t.send(*sender.poll(now));
       state.PauseTiming();
-      std::size_t got = 0;
-      while (got < 4 * kSerialFrameMax) {
-        pollfd p{master, POLLIN, 0};
-        if (::poll(&p, 1, 100) <= 0) break;
-        const ssize_t r = ::read(master, b, sizeof b);
-        if (r <= 0) break;
-        got += static_cast<std::size_t>(r);
-      }
+      drain_pty(master, 4 * kSerialFrameMax);
       state.ResumeTiming();
     }
   }
