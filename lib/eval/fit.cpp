@@ -544,29 +544,34 @@ FitReport fit_defense(const SegmentScan& scan, const FitOptions& opt) {
       }
   std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.err < b.err; });
   auto big = subsample(train, static_cast<std::size_t>(opt.max_fit_frames));
-  Cand best{std::numeric_limits<double>::infinity(), {}};
+  // cands is never empty (the all-zonal structure is always tried), so start from its best.
+  double best_err = std::numeric_limits<double>::infinity();
+  plan::DefenseSetup best_d = cands.front().d;
   for (std::size_t c = 0; c < std::min<std::size_t>(2, cands.size()); ++c) {
     for (const char* rule : {"dangerous", "nearest"}) {
       plan::DefenseSetup d = cands[c].d;
       if (d.marking.count == 0 && std::string(rule) == "nearest") continue;
       d.marking.rule = rule;
       double e = descend(d, big, field, 8);
-      if (e < best.err) best = {e, d};
+      if (e < best_err) {
+        best_err = e;
+        best_d = std::move(d);
+      }
     }
   }
 
   FitReport rep;
   rep.model.name = opt.name;
   rep.model.rules = opt.rules;
-  rep.model.style = "fitted: " + describe(best.d);
+  rep.model.style = "fitted: " + describe(best_d);
   rep.model.description = "Fitted by ssl-evaluate fit from " + std::to_string(scan.segments.size()) +
                           " free kicks defended by " + opt.team + ".";
   rep.model.basis = "logs";
-  rep.model.defense = best.d;
-  rep.structure = describe(best.d);
+  rep.model.defense = best_d;
+  rep.structure = describe(best_d);
   fit_reaction(scan.segments, rep.model.defense.reaction, &rep.reaction_kicks);
-  rep.train_median_error = median_position_error(best.d, train, field);
-  rep.heldout_median_error = median_position_error(best.d, test, field);
+  rep.train_median_error = median_position_error(best_d, train, field);
+  rep.heldout_median_error = median_position_error(best_d, test, field);
   // Per-axis residual spread, as the model's per-kick jitter.
   rep.model.position_sigma = std::clamp(rep.train_median_error / std::sqrt(2.0 * std::log(2.0)), 0.0, 0.3);
   rep.segments = scan.segments.size();
