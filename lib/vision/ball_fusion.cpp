@@ -120,7 +120,7 @@ void BallFusion::refit_kick() {
     for (int it = 0; it < (n <= 6 ? 3 : 1); ++it) {
       const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
       const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
-      FlatKickFit f = fit_flat_kick(k.samples, k.t0, p0, v0, model_, p_.flat);
+      FlatKickFit f = fit_flat_kick_best(k.samples, k.t0, p0, v0, model_, p_.flat);
       if (!f.ok) break;
       k.flat = f;
       const double sp = f.v0.norm();
@@ -134,17 +134,23 @@ void BallFusion::refit_kick() {
   }
   if (!k.chip_final && n >= p_.chip_min_samples && cams_.count() > 0) {
     ChipFit c = fit_chip(k.samples, k.t0, cams_, model_, p_.chip);
-    // Nested-model F test: does the extra height parameter explain significantly
+    // Nested-model F test on exactly the samples the chip fit used (the flat fit
+    // is refitted to them): does the extra height parameter explain significantly
     // more than noise? (Flat: 4 parameters, chip: 5; 2 coordinates per sample.)
     double F = 0;
-    const bool comparable = c.ok && k.flat.ok && c.n == k.flat.n && c.n * 2 > 5;
+    FlatKickFit fs;
+    if (c.ok && c.n * 2 > 5) {
+      const std::vector<KickSample> sub = chip_fit_samples(c, k.samples, cams_, p_.chip);
+      const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
+      const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
+      fs = fit_flat_kick_best(sub, k.t0, p0, v0, model_, p_.flat);
+    }
+    const bool comparable = c.ok && fs.ok && fs.n == c.n && c.n * 2 > 5;
     if (comparable) {
-      const double ss_c = c.rms * c.rms * c.n, ss_f = k.flat.rms * k.flat.rms * k.flat.n;
+      const double ss_c = c.rms * c.rms * c.n, ss_f = fs.rms * fs.rms * fs.n;
       F = (ss_f - ss_c) / std::max(ss_c / (2 * c.n - 5), 1e-12);
     }
-    // When the two fits did not use the same samples, the last decision stands.
-    const bool is_chip = comparable ? c.ok && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && F > p_.chip_f
-                                    : info.chip && c.ok && c.rms < p_.chip_max_rms;
+    const bool is_chip = comparable && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && F > p_.chip_f;
     if (is_chip) {
       k.chip = c;
       if (!info.chip) ++s_.chips;

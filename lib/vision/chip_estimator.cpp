@@ -63,7 +63,7 @@ ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const Camera
   if (n < 4) return f;
   double t_end = 1e300;
   Solve best;
-  double best_t0 = t0_guess;
+  double best_t0 = t0_guess, best_t_end = t_end;
   // Two passes: the second drops samples after the fitted first touchdown.
   for (int pass = 0; pass < 2; ++pass) {
     Solve pass_best;
@@ -77,6 +77,7 @@ ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const Camera
     if (!pass_best.ok) break;
     best = pass_best;
     best_t0 = pass_t0;
+    best_t_end = t_end;
     const double vz = best.th(4);
     if (vz <= 0) break;
     const double t_land = best_t0 + 2 * vz / model.gravity;
@@ -90,8 +91,18 @@ ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const Camera
   f.v0 = {best.th(2), best.th(3), best.th(4)};
   f.rms = best.rms;
   f.n = best.n;
+  f.t_end = best_t_end;
   if (f.v0.z() > 0) f.traj = ChipBall(f.p0, f.v0, model);
   return f;
+}
+
+std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<KickSample>& s,
+                                         const CameraPositions& cams, const ChipFitParams& p) {
+  std::vector<KickSample> out;
+  const int n = std::min(static_cast<int>(s.size()), p.max_samples);
+  for (int i = 0; i < n; ++i)  // the same test as solve_at's
+    if (s[i].t - f.t0 >= 0 && s[i].t <= f.t_end && cams.has(s[i].camera)) out.push_back(s[i]);
+  return out;
 }
 
 }  // namespace sslkit::vision

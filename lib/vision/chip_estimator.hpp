@@ -29,6 +29,7 @@ struct ChipFit {
   Vec3 v0 = Vec3::Zero();     // initial velocity [m/s] (z up)
   double rms = 0;             // rms ground-projection error [m]
   int n = 0;                  // samples used (of the first hop)
+  double t_end = kInf;        // samples after this (the fitted first touchdown) were left out [s]
   ChipBall traj;              // time 0 = t0
   double apex() const { return v0.z() > 0 ? v0.z() * v0.z() / (2 * kGravity) : 0.0; }
 };
@@ -36,5 +37,10 @@ struct ChipFit {
 // Samples whose camera has no known position are skipped.
 ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const CameraPositions& cams,
                  const BallParams& model, const ChipFitParams& p = {});
+
+// Exactly the samples a fit used (after its kick time, before its touchdown, camera
+// known), so a competing model can be fitted to the same data for a fair comparison.
+std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<KickSample>& s,
+                                         const CameraPositions& cams, const ChipFitParams& p = {});
 
 }  // namespace sslkit::vision

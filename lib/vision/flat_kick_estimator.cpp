@@ -7,9 +7,13 @@
 namespace sslkit::vision {
 namespace {
 
+FlatBall make_ball(const Vec2& p0, const Vec2& v0, const BallParams& m, bool rolling) {
+  return rolling ? FlatBall::rolling(p0, v0, m) : FlatBall::kicked(p0, v0, m);
+}
+
 double sum_sq(const std::vector<KickSample>& s, int n, double t0, const Vec2& p0, const Vec2& v0,
-              const BallParams& m) {
-  const FlatBall b = FlatBall::kicked(p0, v0, m);
+              const BallParams& m, bool rolling) {
+  const FlatBall b = make_ball(p0, v0, m, rolling);
   double ss = 0;
   for (int i = 0; i < n; ++i) ss += (b.pos_at(std::max(0.0, s[i].t - t0)) - s[i].pos).squaredNorm();
   return ss;
@@ -18,7 +22,7 @@ double sum_sq(const std::vector<KickSample>& s, int n, double t0, const Vec2& p0
 }  // namespace
 
 FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec2& p0_guess,
-                          const Vec2& v0_guess, const BallParams& model, const FlatKickParams& p) {
+                          const Vec2& v0_guess, const BallParams& model, const FlatKickParams& p, bool rolling) {
   FlatKickFit f;
   const int n = std::min(static_cast<int>(s.size()), p.max_samples);
   f.t0 = t0;
@@ -26,18 +30,18 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
   f.v0 = v0_guess;
   if (n < 2 || !p0_guess.allFinite() || !v0_guess.allFinite()) return f;
   Eigen::Vector4d th(p0_guess.x(), p0_guess.y(), v0_guess.x(), v0_guess.y());
-  double cost = sum_sq(s, n, t0, th.head<2>(), th.tail<2>(), model);
+  double cost = sum_sq(s, n, t0, th.head<2>(), th.tail<2>(), model, rolling);
   for (int it = 0; it < p.iterations; ++it) {
     // Numeric Jacobian: the model is piecewise quadratic, smooth except at the switch.
     Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
     Eigen::Vector4d Jtr = Eigen::Vector4d::Zero();
-    const FlatBall b = FlatBall::kicked(th.head<2>(), th.tail<2>(), model);
+    const FlatBall b = make_ball(th.head<2>(), th.tail<2>(), model, rolling);
     FlatBall bd[4];
     const double h[4] = {1e-4, 1e-4, 1e-4, 1e-4};
     for (int k = 0; k < 4; ++k) {
       Eigen::Vector4d t2 = th;
       t2(k) += h[k];
-      bd[k] = FlatBall::kicked(t2.head<2>(), t2.tail<2>(), model);
+      bd[k] = make_ball(t2.head<2>(), t2.tail<2>(), model, rolling);
     }
     for (int i = 0; i < n; ++i) {
       const double tau = std::max(0.0, s[i].t - t0);
@@ -56,7 +60,7 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
     bool improved = false;
     for (int k = 0; k < 4; ++k, lambda *= 0.5) {
       const Eigen::Vector4d cand = th + lambda * step;
-      const double c2 = sum_sq(s, n, t0, cand.head<2>(), cand.tail<2>(), model);
+      const double c2 = sum_sq(s, n, t0, cand.head<2>(), cand.tail<2>(), model, rolling);
       if (c2 <= cost) {
         th = cand, cost = c2, improved = true;
         break;
@@ -68,9 +72,19 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
   f.v0 = th.tail<2>();
   f.n = n;
   f.rms = std::sqrt(cost / n);
-  f.traj = FlatBall::kicked(f.p0, f.v0, model);
+  f.rolling = rolling;
+  f.traj = make_ball(f.p0, f.v0, model, rolling);
   f.ok = th.allFinite() && std::isfinite(f.rms);
   return f;
+}
+
+FlatKickFit fit_flat_kick_best(const std::vector<KickSample>& s, double t0, const Vec2& p0, const Vec2& v0,
+                               const BallParams& model, const FlatKickParams& p) {
+  FlatKickFit a = fit_flat_kick(s, t0, p0, v0, model, p, false);
+  FlatKickFit b = fit_flat_kick(s, t0, p0, v0, model, p, true);
+  if (!b.ok) return a;
+  if (!a.ok) return b;
+  return b.rms < a.rms ? b : a;
 }
 
 }  // namespace sslkit::vision

@@ -97,3 +97,14 @@ TEST(VisionAccuracy, KicksAndChips) {
   EXPECT_GE(s.chips_correct, 1u);
 }
 
+
+// Flat kicks that roll from the start (the simulator's kicked ball can lose its
+// sliding phase when it grazes the kicker's body) were called chips: the flat fit
+// compared was the two-phase model, on other samples than the chip fit. Seed 4
+// had 2 of 11 flat kicks called chip before (0 after).
+TEST(VisionAccuracy, FlatKicksAreNotCalledChips) {
+  const VisionScore s = run({"flat-kicks", "camera-seams"}, 0.0015, 4, 40);
+  ASSERT_GE(s.flats_counted, 8u);
+  EXPECT_EQ(s.flats_called_chip, 0u);       // bar <= 1 %
+  EXPECT_LT(rmse(s, "rolling"), 0.004);     // bar 3 mm (a false chip spoils it)
+}
