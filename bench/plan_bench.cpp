@@ -1,5 +1,6 @@
 // Planner benchmarks (issue #6 bars): one roll-out (interception race), the full choice among
-// all 60 routines, the per-frame refinement (p99 reported as a counter), the anytime answer.
+// all 60 routines, the per-frame refinement (p99 reported as a counter), the anytime answer
+// (wall time to the returned decision incl. preparation, p99 and overshoot reported).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "plan/fk_fixture.hpp"
+#include "core/time.hpp"
 #include "plan/freekick_planner.hpp"
 
 using namespace sslkit;
@@ -109,22 +111,90 @@ void BM_RefineFrame(benchmark::State& st) {
 }
 BENCHMARK(BM_RefineFrame)->Unit(benchmark::kMillisecond)->Iterations(1000);
 
-// Anytime: a 1 ms wall-time budget over all 60 routines must still give a legal decision.
-void BM_Anytime1ms(benchmark::State& st) {
+// Anytime (issue #6: "a valid command after 1 ms"): all 60 routines, a wall-time budget of
+// Arg microseconds counted from the call (the routines' preparation included). Per call: wall
+// time until the decision is back, overshoot past the budget, and whether the decision is a
+// legal command (FreeKickPlanner::check_decision) and the same routine + first action as the
+// unlimited choice. Median / p99 / max over all calls of all repetitions of the run.
+void BM_Anytime(benchmark::State& st) {
   OpponentConfig opp;
   PlannerOptions o;
   o.search.match_zone = false;
-  o.max_seconds = 0.001;
+  o.seed = 3;
+  const double budget = static_cast<double>(st.range(0)) * 1e-6;
   FreeKickPlanner pl(book(), opp, rules(), o);
   FkState s = corner();
-  double valid = 0, n = 0;
+  Decision full = FreeKickPlanner(book(), opp, rules(), o).decide(s, 0);
+  std::vector<double> wall, cpu;
+  double valid = 0, same = 0, nodes = 0, defaulted = 0;
   for (auto _ : st) {
-    Decision d = pl.decide(s, 0);
-    valid += d.valid ? 1 : 0;
-    n += 1;
+    timespec c0, c1;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+    auto t0 = std::chrono::steady_clock::now();
+    Decision d = pl.decide_within(s, 0, nullptr, budget);
+    auto t1 = std::chrono::steady_clock::now();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    cpu.push_back(static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6);
+    st.PauseTiming();
+    valid += pl.check_decision(d, s).empty() ? 1 : 0;
+    same += d.routine == full.routine && d.first == full.first ? 1 : 0;
+    nodes += static_cast<double>(d.nodes);
+    defaulted += d.defaulted ? 1 : 0;
+    st.ResumeTiming();
   }
+  const double n = static_cast<double>(wall.size());
+  auto pct = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
+  st.counters["budget_ms"] = budget * 1e3;
+  st.counters["wall_p50_ms"] = pct(wall, 0.5);
+  st.counters["wall_p99_ms"] = pct(wall, 0.99);
+  st.counters["wall_max_ms"] = pct(wall, 1.0);
+  st.counters["over_p99_ms"] = pct(wall, 0.99) - budget * 1e3;
+  st.counters["cpu_p99_ms"] = pct(cpu, 0.99);
   st.counters["valid_fraction"] = valid / n;
+  st.counters["same_as_full"] = same / n;
+  st.counters["defaulted"] = defaulted / n;
+  st.counters["nodes"] = nodes / n;
 }
-BENCHMARK(BM_Anytime1ms)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Anytime)->Arg(0)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// The part of every decision before the search: resolving the 60 routines for the kick.
+void BM_Prepare60(benchmark::State& st) {
+  OpponentConfig opp;
+  SearchOptions so;
+  so.match_zone = false;
+  FreeKickDomain dom(book(), opp, rules(), so);
+  FkState s = corner();
+  for (auto _ : st) {
+    dom.prepare(s, 0);
+    benchmark::DoNotOptimize(dom.contexts().data());
+  }
+}
+BENCHMARK(BM_Prepare60)->Unit(benchmark::kMicrosecond);
+
+// The deadline check's clock read (done before every expansion when a time budget is set).
+void BM_DeadlineClock(benchmark::State& st) {
+  for (auto _ : st) benchmark::DoNotOptimize(monotonic_ns());
+}
+BENCHMARK(BM_DeadlineClock);
+
+// The full choice with a deadline that is never reached: the same decision as BM_FullChoice60,
+// and the cost of the per-expansion clock check.
+void BM_FullChoice60Deadline(benchmark::State& st) {
+  OpponentConfig opp;
+  PlannerOptions o;
+  o.search.match_zone = false;
+  o.seed = 3;
+  FreeKickPlanner pl(book(), opp, rules(), o);
+  FkState s = corner();
+  for (auto _ : st) {
+    Decision d = pl.decide_within(s, 0, nullptr, 10.0);
+    benchmark::DoNotOptimize(d.value);
+  }
+}
+BENCHMARK(BM_FullChoice60Deadline)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -6,19 +6,46 @@ namespace sslkit::plan {
 
 FreeKickPlanner::FreeKickPlanner(const RoutineBook& book, const OpponentConfig& opp, const RuleSet& rules,
                                  PlannerOptions opt)
-    : opt_(std::move(opt)), domain_(book, opp, rules, opt_.search, opt_.race, opt_.rule_options) {}
+    : opt_(std::move(opt)), domain_(book, opp, rules, opt_.search, opt_.race, opt_.rule_options) {
+  // Allocated here, not in the first (possibly timed) decision.
+  search_ = std::make_unique<MaxqPlanner<FkState>>(domain_, domain_.planner_config(opt_.seed, opt_.max_nodes));
+}
+
+// A copy gets its own search (bound to its own domain); nothing of the last decision is shared.
+FreeKickPlanner::FreeKickPlanner(const FreeKickPlanner& o)
+    : opt_(o.opt_), domain_(o.domain_),
+      search_(std::make_unique<MaxqPlanner<FkState>>(domain_, domain_.planner_config(opt_.seed, opt_.max_nodes))) {}
+
+FreeKickPlanner::~FreeKickPlanner() = default;
 
 Decision FreeKickPlanner::decide(const FkState& s0, int goalie, const std::vector<int>* only) {
+  if (opt_.max_seconds > 0) return decide_within(s0, goalie, only, opt_.max_seconds);
+  return run(s0, goalie, only, kNoDeadline);
+}
+
+Decision FreeKickPlanner::decide_within(const FkState& s0, int goalie, const std::vector<int>* only, double seconds) {
+  // The clock starts now: the routines' preparation below counts against the budget.
+  const std::int64_t start = monotonic_ns();
+  const double budget = std::max(0.0, seconds);
+  return run(s0, goalie, only, start + static_cast<std::int64_t>(budget * 1e9));
+}
+
+Decision FreeKickPlanner::run(const FkState& s0, int goalie, const std::vector<int>* only, std::int64_t deadline_ns) {
   Decision d;
   domain_.prepare(s0, goalie, only);
   domain_.reset_rollouts();
   MaxqConfig cfg = domain_.planner_config(opt_.seed, opt_.max_nodes);
-  cfg.max_seconds = opt_.max_seconds;
-  MaxqPlanner<FkState> planner(domain_, cfg);
-  Evaluation e = planner.plan({kFreeKick, 0}, s0);
+  const bool timed = deadline_ns != kNoDeadline;
+  // Past a deadline nothing more is searched (kStop); node budgets alone keep the fixed-shape
+  // fallback (their decisions are deterministic and the batch evaluation is tuned on them).
+  if (timed) cfg.budget_mode = BudgetMode::kStop;
+  search_->configure(std::move(cfg));
+  MaxqPlanner<FkState>& planner = *search_;
+  Evaluation e = planner.plan_until({kFreeKick, 0}, s0, deadline_ns);
   d.rollouts = domain_.rollouts();
   d.nodes = planner.stats().nodes;
   d.budget_exhausted = planner.stats().budget_exhausted;
+  d.defaulted = planner.stats().defaulted;
   // Alternatives: every routine's value, best first (ties by book order, so output is stable).
   std::vector<ChildValue> kids = planner.root_children();
   std::stable_sort(kids.begin(), kids.end(), [](const ChildValue& a, const ChildValue& b) { return a.value > b.value; });
@@ -52,6 +79,29 @@ Decision FreeKickPlanner::decide(const FkState& s0, int goalie, const std::vecto
     d.outcomes.push_back({d.first.task == kPosition ? "wait" : "dribble", 1.0});
   }
   return d;
+}
+
+std::string FreeKickPlanner::check_decision(const Decision& d, const FkState& s0) const {
+  if (!d.valid) return "not valid";
+  if (d.branch.empty() || d.branch.front().task != kRoutine) return "branch does not start with a routine";
+  if (!domain_.is_primitive(d.branch.back().task)) return "branch ends above a primitive";
+  std::vector<Action> kids;
+  Action parent{kFreeKick, 0};
+  for (const Action& a : d.branch) {
+    kids.clear();
+    domain_.children(parent, s0, kids);
+    if (std::find(kids.begin(), kids.end(), a) == kids.end())
+      return std::string(fk_task_name(a.task)) + " is not a child of " + fk_task_name(parent.task);
+    if (domain_.is_primitive(a.task)) {
+      if (domain_.reward(a, s0) == kNegInf) return std::string(fk_task_name(a.task)) + " breaks a rule";
+    } else {
+      if (domain_.terminal(a, s0)) return std::string(fk_task_name(a.task)) + " is already done";
+      if (!domain_.active(a, s0)) return std::string(fk_task_name(a.task)) + " is not active";
+    }
+    parent = a;
+  }
+  if (d.context != FreeKickDomain::ctx_of(d.branch.front().param)) return "context differs from the branch";
+  return "";
 }
 
 }  // namespace sslkit::plan

@@ -1,6 +1,7 @@
 #pragma once
 // One free-kick decision: MAXQ-OP over the free-kick hierarchy from the current state, and the
 // explainable result (chosen routine, best branch, value, outcome split, top alternatives).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ struct PlannerOptions {
   RuleOptions rule_options;      // kick-deadline margin, dribbling limit
   std::uint64_t seed = 1;
   std::uint64_t max_nodes = 0;   // anytime budget in search nodes (deterministic); 0 = none
-  double max_seconds = 0;        // wall-time budget (not deterministic); 0 = none
+  double max_seconds = 0;        // [s] wall-time budget from the start of decide() (not
+                                 // deterministic); 0 = none. See decide_within().
   int alternatives = 5;          // top-k routines reported
 };
 
@@ -42,13 +44,30 @@ struct Decision {
   std::vector<Alternative> alternatives;
   std::uint64_t rollouts = 0, nodes = 0;
   bool budget_exhausted = false;
+  bool defaulted = false;        // time budget: the branch below the last searched step follows
+                                 // the default order (first legal child), not the search
 };
 
 class FreeKickPlanner {
  public:
   FreeKickPlanner(const RoutineBook& book, const OpponentConfig& opp, const RuleSet& rules, PlannerOptions opt = {});
-  // Plans from s0 over the applicable routines (or only the listed book indices).
+  FreeKickPlanner(const FreeKickPlanner& o);
+  FreeKickPlanner& operator=(const FreeKickPlanner&) = delete;  // the domain holds references
+  ~FreeKickPlanner();
+  // Plans from s0 over the applicable routines (or only the listed book indices), within the
+  // options' budgets (max_seconds > 0: decide_within(max_seconds)).
   Decision decide(const FkState& s0, int goalie, const std::vector<int>* only = nullptr);
+  // Anytime: returns a legal decision by `seconds` of wall time after the call starts, the
+  // routines' preparation included (0 = as soon as possible: the first legal branch in the
+  // default order). Once the deadline passes the search stops (MaxqConfig's BudgetMode::kStop):
+  // the best branch searched so far, completed by the default order where it was cut. The node
+  // budget, if set, applies as well. With a deadline that is never reached the decision is the
+  // same as decide()'s.
+  Decision decide_within(const FkState& s0, int goalie, const std::vector<int>* only, double seconds);
+  // "" if d is a command the robots may execute from s0 (the state of the last decide): valid,
+  // each step a child of the one above it, composites active, the primitive legal under the
+  // rule set; else what is wrong. For tests and benchmarks of the anytime answer.
+  std::string check_decision(const Decision& d, const FkState& s0) const;
   FreeKickDomain& domain() { return domain_; }
   const PlannerOptions& options() const { return opt_; }
   void set_budget(std::uint64_t max_nodes, double max_seconds) {
@@ -57,8 +76,13 @@ class FreeKickPlanner {
   }
 
  private:
+  Decision run(const FkState& s0, int goalie, const std::vector<int>* only, std::int64_t deadline_ns);
+
   PlannerOptions opt_;
   FreeKickDomain domain_;
+  // Kept across decisions: its cache (2 MB) would cost more to allocate and clear than a 1 ms
+  // search. Entries are per decision (generation), so reuse does not change any result.
+  std::unique_ptr<MaxqPlanner<FkState>> search_;
 };
 
 }  // namespace sslkit::plan

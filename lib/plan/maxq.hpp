@@ -15,8 +15,17 @@
 //     computed with at least the remaining depth budget and, with probability reuse_prob, so
 //     that a fraction of entries is refreshed (the public Taxi code's rule); the refresh draws
 //     from the planner's seeded Rng, so the search stays deterministic;
-//   - an anytime budget (expanded nodes and/or wall time): once spent, every node that is still
-//     to be expanded returns its heuristic, so a valid best-so-far answer always comes back.
+//   - an anytime budget (expanded nodes and/or a wall-clock deadline), with two behaviours once it
+//     is spent (BudgetMode):
+//       kFallback: every node still to be expanded returns the domain's cheap fallback value and
+//                  the loops run to their end (the search's shape stays fixed; node budgets);
+//       kStop:     nothing more is expanded: every open node keeps its best child so far, a node
+//                  with no known child takes its first legal child's fallback, and the returned
+//                  branch is completed down to a legal primitive by the domain's default order
+//                  (first active child at every level). The work after the deadline is one
+//                  completion per open level plus that descent, so the overshoot stays small.
+//     The deadline is an absolute time, so a caller can start the clock before its own
+//     preparation; it is checked before every expansion and between siblings.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -78,12 +87,22 @@ class Domain {
   }
 };
 
+enum class BudgetMode {
+  kFallback,  // spent: remaining nodes valued by Domain::fallback, loops complete (deterministic shape)
+  kStop,      // spent: stop expanding, best so far, branch completed by the default order (anytime)
+};
+
+// No deadline (monotonic_ns() never reaches it).
+constexpr std::int64_t kNoDeadline = std::numeric_limits<std::int64_t>::max();
+
 struct MaxqConfig {
   std::vector<int> depth_limit;     // D[i] per task id; missing entries mean 1
   std::size_t cache_slots = 1 << 14;  // power of two; 0 disables the cache
   double cache_reuse_prob = 0.9;    // Taxi rule: 10 % of valid hits are recomputed
   std::uint64_t max_nodes = 0;      // anytime budget in EvaluateState calls (0 = unlimited)
-  double max_seconds = 0;           // anytime budget in wall time (0 = unlimited; not deterministic)
+  double max_seconds = 0;           // [s] wall time from the start of plan() (0 = unlimited; not
+                                    // deterministic); plan_until() takes an absolute deadline instead
+  BudgetMode budget_mode = BudgetMode::kFallback;
   std::uint64_t seed = 1;
 };
 
@@ -98,7 +117,8 @@ struct Branch {
 
 struct Evaluation {
   double value = kNegInf;
-  Branch branch;  // empty when the value is a heuristic, a terminal 0 or -inf
+  Branch branch;     // empty when the value is a heuristic, a terminal 0 or -inf
+  bool cut = false;  // kStop: the value is a fallback guess (nothing below was searched)
 };
 
 struct MaxqStats {
@@ -108,6 +128,8 @@ struct MaxqStats {
   std::uint64_t cache_hits = 0;
   std::uint64_t heuristic_leaves = 0;
   bool budget_exhausted = false;
+  bool defaulted = false;          // kStop: the branch was completed by the default order
+  std::int64_t spent_ns = 0;       // monotonic time at which the budget was found spent (0: never)
 };
 
 // The value of each child of the root, for "top alternatives".
@@ -127,15 +149,36 @@ class MaxqPlanner {
   }
 
   // Algorithm 2 from the root with an all-zero depth array; records the root children's values.
+  // The wall-time budget, if any, counts from here.
   Evaluation plan(const Action& root, const S& s) {
-    start_ns_ = monotonic_ns();
+    std::int64_t dl = kNoDeadline;
+    if (cfg_.max_seconds > 0) dl = monotonic_ns() + static_cast<std::int64_t>(cfg_.max_seconds * 1e9);
+    return plan_until(root, s, dl);
+  }
+
+  // The same with an absolute deadline on the monotonic_ns() clock (kNoDeadline: none), so the
+  // caller's own preparation counts against it. A deadline already past still returns an answer:
+  // with kStop, the root's first legal child completed by the default order.
+  Evaluation plan_until(const Action& root, const S& s, std::int64_t deadline_ns) {
+    deadline_ns_ = deadline_ns;
     stats_ = {};
     root_children_.clear();
     ++generation_;  // the cache is per decision: a new state of the world invalidates it
     rng_.reseed(cfg_.seed);
-    std::vector<int> d(static_cast<std::size_t>(dom_.num_tasks()), 0);
-    return evaluate_state(root, s, d, true);
+    depth_.assign(static_cast<std::size_t>(dom_.num_tasks()), 0);
+    Evaluation e = evaluate_state(root, s, depth_, true);
+    if (cfg_.budget_mode == BudgetMode::kStop && stats_.budget_exhausted) complete_branch(root, s, e);
+    return e;
   }
+
+  // Replaces the configuration between decisions, keeping the cache's memory (allocating and
+  // clearing it costs more than a short search).
+  void configure(MaxqConfig config) {
+    cfg_ = std::move(config);
+    if (cfg_.cache_slots & (cfg_.cache_slots - 1)) cfg_.cache_slots = 1 << 14;
+    if (cache_.size() != cfg_.cache_slots) cache_.assign(cfg_.cache_slots, CacheEntry{});
+  }
+  const Domain<S>& domain() const { return dom_; }
 
   // Evaluates one subtask instance (no root bookkeeping); useful for tests and for refinement.
   Evaluation evaluate(const Action& task, const S& s) {
@@ -164,12 +207,17 @@ class MaxqPlanner {
   bool budget_spent() {
     if (stats_.budget_exhausted) return true;
     if (cfg_.max_nodes && stats_.nodes >= cfg_.max_nodes) stats_.budget_exhausted = true;
-    // Checking the clock costs ~20 ns; every 16 nodes keeps the overrun small.
-    if (cfg_.max_seconds > 0 && (stats_.nodes & 15) == 0 &&
-        ns_to_s(monotonic_ns() - start_ns_) >= cfg_.max_seconds)
-      stats_.budget_exhausted = true;
+    // Reading the clock (vDSO) costs a few tens of ns, an expansion about 0.5 us: check every time.
+    if (deadline_ns_ != kNoDeadline) {
+      std::int64_t now = monotonic_ns();
+      if (now >= deadline_ns_) {
+        stats_.budget_exhausted = true;
+        stats_.spent_ns = now;
+      }
+    }
     return stats_.budget_exhausted;
   }
+  bool stopping() { return cfg_.budget_mode == BudgetMode::kStop && budget_spent(); }
 
   static std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
     std::uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ull + (a << 6) + (a >> 2));
@@ -197,6 +245,7 @@ class MaxqPlanner {
     if (!is_root && budget_spent()) {
       ++stats_.heuristic_leaves;
       out.value = dom_.fallback(a, s);
+      out.cut = cfg_.budget_mode == BudgetMode::kStop;
       return out;
     }
     if (d[ti] >= limit(a.task)) {
@@ -228,8 +277,20 @@ class MaxqPlanner {
       // Copy: deeper levels may grow kid_pool_ and move this level's vector.
       const Action k = kid_pool_[my_level][ki];
       if (!dom_.is_primitive(k.task) && dom_.terminal(k, s)) continue;
+      // kStop: past the deadline a node with a known best child closes at once.
+      if (out.value != kNegInf && stopping()) break;
       Evaluation ek = evaluate_state(k, s, d, false);
       double v = ek.value;
+      if (ek.cut) {
+        // Not searched (the deadline passed on the way down): its fallback stands in only while
+        // nothing real is known here, and carries no completion (that would be more search).
+        if (out.value != kNegInf) break;
+        if (v == kNegInf) continue;
+        out.value = v;
+        out.cut = true;
+        prepend(out.branch, k, ek.branch);
+        break;
+      }
       if (v != kNegInf) v += evaluate_completion(a, s, k, d);
       if (is_root) {
         ChildValue cv{k, v, {}};
@@ -242,7 +303,8 @@ class MaxqPlanner {
       }
     }
     --level_;
-    if (slot) {
+    // A node closed early by kStop holds a partial value: not for the cache.
+    if (slot && !(cfg_.budget_mode == BudgetMode::kStop && stats_.budget_exhausted)) {
       slot = &cache_[key & (cache_.size() - 1)];
       slot->key = key;
       slot->generation = generation_;
@@ -282,6 +344,53 @@ class MaxqPlanner {
     return wsum > 0 ? sum / wsum : 0;
   }
 
+  // kStop, after the search: if the best branch stops above a primitive (its last step was not
+  // searched), extend it by the default order: the first active child at every level whose own
+  // default reaches a primitive with a finite (legal) reward. If the chosen root child has no
+  // legal default, the root's children are tried in order. O(depth x branching) checks, no
+  // terminal-state evaluation.
+  void complete_branch(const Action& root, const S& s, Evaluation& e) {
+    if (e.branch.size > 0 && dom_.is_primitive(e.branch.primitive().task)) return;
+    Branch b = e.branch;
+    const Action from = b.size > 0 ? b.steps[static_cast<std::size_t>(b.size - 1)] : root;
+    if (b.size > 0 && default_descent(from, s, b)) {
+      e.branch = b;
+      stats_.defaulted = true;
+      return;
+    }
+    b.size = 0;
+    if (default_descent(root, s, b)) {
+      e.branch = b;
+      if (e.value == kNegInf) e.value = dom_.fallback(b.steps[0], s);
+      e.cut = true;
+      stats_.defaulted = true;
+    }
+  }
+
+  bool default_descent(const Action& a, const S& s, Branch& b) {
+    if (b.size >= kMaxBranch) return false;
+    const auto my_level = static_cast<std::size_t>(level_);
+    dom_.children(a, s, scratch(kid_pool_, level_));
+    ++level_;
+    bool ok = false;
+    for (std::size_t ki = 0; ki < kid_pool_[my_level].size() && !ok; ++ki) {
+      const Action k = kid_pool_[my_level][ki];
+      if (dom_.is_primitive(k.task)) {
+        if (dom_.reward(k, s) == kNegInf) continue;
+        b.steps[static_cast<std::size_t>(b.size++)] = k;
+        ok = true;
+      } else {
+        if (dom_.terminal(k, s) || !dom_.active(k, s)) continue;
+        const int keep = b.size;
+        b.steps[static_cast<std::size_t>(b.size++)] = k;
+        ok = default_descent(k, s, b);
+        if (!ok) b.size = keep;
+      }
+    }
+    --level_;
+    return ok;
+  }
+
   // Branch of i through child k: [k, k's own branch]; a primitive's branch is itself.
   void prepend(Branch& out, const Action& k, const Branch& tail) const {
     out.steps[0] = k;
@@ -304,7 +413,8 @@ class MaxqPlanner {
   Rng rng_;
   std::vector<CacheEntry> cache_;
   std::uint64_t generation_ = 0;
-  std::int64_t start_ns_ = 0;
+  std::int64_t deadline_ns_ = kNoDeadline;
+  std::vector<int> depth_;
   MaxqStats stats_;
   std::vector<ChildValue> root_children_;
   std::vector<std::vector<Action>> kid_pool_;

@@ -293,6 +293,83 @@ TEST(PlanMaxq, AnytimeBudgetStillGivesAValidBestSoFar) {
   EXPECT_LE(p.stats().nodes, 40u);
 }
 
+// The anytime stop mode (BudgetMode::kStop). No timing is asserted: a deadline already in the
+// past and node budgets make the stop deterministic.
+TEST(PlanMaxq, StopModePastDeadlineReturnsTheLegalDefaultBranch) {
+  Taxi dom(4, 0);
+  MaxqConfig cfg;
+  cfg.depth_limit = {2, 2, 2, 15, 0, 0, 0, 0};
+  cfg.cache_reuse_prob = 1.0;
+  cfg.budget_mode = BudgetMode::kStop;
+  MaxqPlanner<TaxiState> p(dom, cfg);
+  auto e = p.plan_until({kRoot, 0}, {0, false, false}, 0);  // the deadline passed long ago
+  EXPECT_TRUE(p.stats().budget_exhausted);
+  EXPECT_TRUE(p.stats().defaulted);
+  EXPECT_LE(p.stats().nodes, 2u);  // the root and its first child, nothing below
+  // Default order, first legal child at every level: Get -> Nav(4) -> Left.
+  ASSERT_EQ(e.branch.size, 3);
+  EXPECT_EQ(e.branch.steps[0].task, kGet);
+  EXPECT_EQ(e.branch.steps[1].task, kNav);
+  EXPECT_EQ(e.branch.primitive().task, kLeft);
+  EXPECT_TRUE(std::isfinite(e.value));
+  // The same planner with no deadline afterwards searches fully again (nothing stale kept).
+  auto full = p.plan_until({kRoot, 0}, {0, false, false}, kNoDeadline);
+  EXPECT_FALSE(p.stats().budget_exhausted);
+  EXPECT_EQ(full.branch.primitive().task, kRight);
+  EXPECT_NEAR(full.value, dom.value_iteration({0, false, false}), 1e-3);
+}
+
+// A primitive that breaks a rule (-inf) is skipped by the default order.
+class TaxiNoLeft : public Taxi {
+ public:
+  using Taxi::Taxi;
+  double reward(const Action& a, const TaxiState& s) const override {
+    return a.task == kLeft ? kNegInf : Taxi::reward(a, s);
+  }
+};
+
+TEST(PlanMaxq, StopModeDefaultSkipsIllegalPrimitives) {
+  TaxiNoLeft dom(4, 0);
+  MaxqConfig cfg;
+  cfg.depth_limit = {2, 2, 2, 15, 0, 0, 0, 0};
+  cfg.budget_mode = BudgetMode::kStop;
+  MaxqPlanner<TaxiState> p(dom, cfg);
+  auto e = p.plan_until({kRoot, 0}, {2, false, false}, 0);
+  ASSERT_EQ(e.branch.size, 3);
+  EXPECT_EQ(e.branch.primitive().task, kRight);
+}
+
+TEST(PlanMaxq, StopModeNodeBudgetStopsAndIsExactWhenNotBinding) {
+  Taxi dom(3, 0);
+  MaxqConfig base;
+  base.depth_limit = {2, 2, 2, 15, 0, 0, 0, 0};
+  MaxqPlanner<TaxiState> ref(dom, base);
+  const TaxiState s{1, false, false};
+  auto full = ref.plan({kRoot, 0}, s);
+  const std::uint64_t full_nodes = ref.stats().nodes;
+  ASSERT_GT(full_nodes, 100u);
+  for (std::uint64_t budget : {1ull, 2ull, 3ull, 5ull, 10ull, 30ull, 100ull, 1000ull, 1000000ull}) {
+    MaxqConfig cfg = base;
+    cfg.budget_mode = BudgetMode::kStop;
+    cfg.max_nodes = budget;
+    MaxqPlanner<TaxiState> p(dom, cfg);
+    auto e = p.plan({kRoot, 0}, s);
+    ASSERT_GE(e.branch.size, 1) << budget;
+    EXPECT_TRUE(dom.is_primitive(e.branch.primitive().task)) << budget;
+    EXPECT_TRUE(std::isfinite(e.value)) << budget;
+    if (budget >= full_nodes) {
+      // Not binding: exactly the unbudgeted answer.
+      EXPECT_FALSE(p.stats().budget_exhausted);
+      EXPECT_EQ(e.value, full.value);
+      EXPECT_EQ(e.branch.primitive(), full.branch.primitive());
+    } else {
+      EXPECT_TRUE(p.stats().budget_exhausted) << budget;
+      // Stopped: past the budget only the open levels' current completions finish.
+      EXPECT_LE(p.stats().nodes, budget + 40) << budget;
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Importance sampling: a gamble primitive pays +10 w.p. 0.3 and -2 w.p. 0.7. The domain samples
 // outcomes from a uniform proposal and weights them by target/proposal; the self-normalised
