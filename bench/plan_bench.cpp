@@ -125,7 +125,7 @@ void BM_Anytime(benchmark::State& st) {
   FreeKickPlanner pl(book(), opp, rules(), o);
   FkState s = corner();
   Decision full = FreeKickPlanner(book(), opp, rules(), o).decide(s, 0);
-  std::vector<double> wall, cpu;
+  std::vector<double> wall, cpu, after, detect;
   double valid = 0, same = 0, nodes = 0, defaulted = 0;
   for (auto _ : st) {
     timespec c0, c1;
@@ -137,6 +137,15 @@ void BM_Anytime(benchmark::State& st) {
     wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     cpu.push_back(static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6);
     st.PauseTiming();
+    // From the search noticing the deadline to the decision being back (the stop's own cost).
+    // And from the deadline to the search noticing it (one expansion at most, unless preempted).
+    if (d.spent_ns > 0) {
+      const auto ns = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+      };
+      after.push_back(1e-6 * static_cast<double>(ns(t1) - d.spent_ns));
+      detect.push_back(1e-6 * static_cast<double>(d.spent_ns - ns(t0)) - budget * 1e3);
+    }
     valid += pl.check_decision(d, s).empty() ? 1 : 0;
     same += d.routine == full.routine && d.first == full.first ? 1 : 0;
     nodes += static_cast<double>(d.nodes);
@@ -154,6 +163,11 @@ void BM_Anytime(benchmark::State& st) {
   st.counters["wall_max_ms"] = pct(wall, 1.0);
   st.counters["over_p99_ms"] = pct(wall, 0.99) - budget * 1e3;
   st.counters["cpu_p99_ms"] = pct(cpu, 0.99);
+  if (!after.empty()) {
+    st.counters["stop_p50_ms"] = pct(after, 0.5);
+    st.counters["stop_p99_ms"] = pct(after, 0.99);
+    st.counters["detect_p99_ms"] = pct(detect, 0.99);
+  }
   st.counters["valid_fraction"] = valid / n;
   st.counters["same_as_full"] = same / n;
   st.counters["defaulted"] = defaulted / n;

@@ -14,7 +14,8 @@ FreeKickPlanner::FreeKickPlanner(const RoutineBook& book, const OpponentConfig& 
 // A copy gets its own search (bound to its own domain); nothing of the last decision is shared.
 FreeKickPlanner::FreeKickPlanner(const FreeKickPlanner& o)
     : opt_(o.opt_), domain_(o.domain_),
-      search_(std::make_unique<MaxqPlanner<FkState>>(domain_, domain_.planner_config(opt_.seed, opt_.max_nodes))) {}
+      search_(std::make_unique<MaxqPlanner<FkState>>(domain_, domain_.planner_config(opt_.seed, opt_.max_nodes))),
+      last_routine_(o.last_routine_), last_branch_(o.last_branch_) {}
 
 FreeKickPlanner::~FreeKickPlanner() = default;
 
@@ -40,12 +41,30 @@ Decision FreeKickPlanner::run(const FkState& s0, int goalie, const std::vector<i
   // fallback (their decisions are deterministic and the batch evaluation is tuned on them).
   if (timed) cfg.budget_mode = BudgetMode::kStop;
   search_->configure(std::move(cfg));
+  // The hint: the last decision's branch with its routine's current context index (the
+  // engine returns it only if nothing was searched in time and it is still legal).
+  Branch hint;
+  if (timed && last_routine_ >= 0) {
+    const auto& ctxs = domain_.contexts();
+    for (std::size_t c = 0; c < ctxs.size(); ++c) {
+      if (ctxs[c].routine != last_routine_) continue;
+      hint = last_branch_;
+      for (int i = 0; i < hint.size; ++i) {
+        std::int32_t& p = hint.steps[static_cast<std::size_t>(i)].param;
+        p = FreeKickDomain::pack(FreeKickDomain::owner_of(p), static_cast<int>(c), FreeKickDomain::local_of(p));
+      }
+      break;
+    }
+  }
+  search_->set_hint(hint);
   MaxqPlanner<FkState>& planner = *search_;
   Evaluation e = planner.plan_until({kFreeKick, 0}, s0, deadline_ns);
   d.rollouts = domain_.rollouts();
   d.nodes = planner.stats().nodes;
   d.budget_exhausted = planner.stats().budget_exhausted;
   d.defaulted = planner.stats().defaulted;
+  d.spent_ns = planner.stats().spent_ns;
+  d.hinted = planner.stats().hinted;
   // Alternatives: every routine's value, best first (ties by book order, so output is stable).
   std::vector<ChildValue> kids = planner.root_children();
   std::stable_sort(kids.begin(), kids.end(), [](const ChildValue& a, const ChildValue& b) { return a.value > b.value; });
@@ -57,6 +76,7 @@ Decision FreeKickPlanner::run(const FkState& s0, int goalie, const std::vector<i
   }
   if (e.value == kNegInf || e.branch.size == 0) return d;
   d.valid = true;
+  last_branch_ = e.branch;
   d.value = e.value;
   for (int i = 0; i < e.branch.size; ++i) {
     d.branch.push_back(e.branch.steps[static_cast<std::size_t>(i)]);
@@ -65,6 +85,7 @@ Decision FreeKickPlanner::run(const FkState& s0, int goalie, const std::vector<i
   d.context = FreeKickDomain::ctx_of(d.branch[0].param);
   d.routine = domain_.contexts()[static_cast<std::size_t>(d.context)].routine;
   d.routine_name = domain_.book().routines[static_cast<std::size_t>(d.routine)].name;
+  last_routine_ = d.routine;
   if (d.branch.size() >= 2) d.first = d.branch[1];
   if (d.first.task == kPass || d.first.task == kLob || d.first.task == kShoot) {
     d.is_kick = true;

@@ -46,6 +46,9 @@ struct Decision {
   bool budget_exhausted = false;
   bool defaulted = false;        // time budget: the branch below the last searched step follows
                                  // the default order (first legal child), not the search
+  bool hinted = false;           // time budget: nothing searched in time; the previous decision's
+                                 // branch, still legal, was returned
+  std::int64_t spent_ns = 0;     // monotonic_ns() when the search found the deadline passed (0: never)
 };
 
 class FreeKickPlanner {
@@ -58,8 +61,8 @@ class FreeKickPlanner {
   // options' budgets (max_seconds > 0: decide_within(max_seconds)).
   Decision decide(const FkState& s0, int goalie, const std::vector<int>* only = nullptr);
   // Anytime: returns a legal decision by `seconds` of wall time after the call starts, the
-  // routines' preparation included (0 = as soon as possible: the first legal branch in the
-  // default order). Once the deadline passes the search stops (MaxqConfig's BudgetMode::kStop):
+  // routines' preparation included (0 = as soon as possible: the previous decision's branch if
+  // it is still legal, else the first legal branch in the default order). Once the deadline passes the search stops (MaxqConfig's BudgetMode::kStop):
   // the best branch searched so far, completed by the default order where it was cut. The node
   // budget, if set, applies as well. With a deadline that is never reached the decision is the
   // same as decide()'s.
@@ -83,6 +86,9 @@ class FreeKickPlanner {
   // Kept across decisions: its cache (2 MB) would cost more to allocate and clear than a 1 ms
   // search. Entries are per decision (generation), so reuse does not change any result.
   std::unique_ptr<MaxqPlanner<FkState>> search_;
+  // The last valid decision (book routine, branch), the hint of a search that finds nothing.
+  int last_routine_ = -1;
+  Branch last_branch_;
 };
 
 }  // namespace sslkit::plan

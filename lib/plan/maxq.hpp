@@ -22,7 +22,9 @@
 //       kStop:     nothing more is expanded: every open node keeps its best child so far, a node
 //                  with no known child takes its first legal child's fallback, and the returned
 //                  branch is completed down to a legal primitive by the domain's default order
-//                  (first active child at every level). The work after the deadline is one
+//                  (first active child at every level); if the search found nothing at all,
+//                  a hint branch (e.g. the previous decision) is returned instead when it is
+//                  still legal. The work after the deadline is one
 //                  completion per open level plus that descent, so the overshoot stays small.
 //     The deadline is an absolute time, so a caller can start the clock before its own
 //     preparation; it is checked before every expansion and between siblings.
@@ -129,6 +131,7 @@ struct MaxqStats {
   std::uint64_t heuristic_leaves = 0;
   bool budget_exhausted = false;
   bool defaulted = false;          // kStop: the branch was completed by the default order
+  bool hinted = false;             // kStop: nothing searched in time, the hint branch was returned
   std::int64_t spent_ns = 0;       // monotonic time at which the budget was found spent (0: never)
 };
 
@@ -179,6 +182,33 @@ class MaxqPlanner {
     if (cache_.size() != cfg_.cache_slots) cache_.assign(cfg_.cache_slots, CacheEntry{});
   }
   const Domain<S>& domain() const { return dom_; }
+
+  // kStop: the branch to return when the search found nothing before the deadline, if it is
+  // still legal from the state planned from (size 0: none). Kept until replaced.
+  void set_hint(const Branch& b) { hint_ = b; }
+
+  // b is a branch the agent may execute from s below `root`: every step a child of the one
+  // above it, composites active and not done, ending in a primitive with a finite reward.
+  bool legal(const Action& root, const S& s, const Branch& b) {
+    if (b.size <= 0 || !dom_.is_primitive(b.primitive().task)) return false;
+    Action parent = root;
+    std::vector<Action>& kids = scratch(kid_pool_, level_);
+    for (int i = 0; i < b.size; ++i) {
+      const Action& a = b.steps[static_cast<std::size_t>(i)];
+      kids.clear();
+      dom_.children(parent, s, kids);
+      bool found = false;
+      for (const Action& k : kids) found |= k == a;
+      if (!found) return false;
+      if (dom_.is_primitive(a.task)) {
+        if (i != b.size - 1 || dom_.reward(a, s) == kNegInf) return false;
+      } else if (dom_.terminal(a, s) || !dom_.active(a, s)) {
+        return false;
+      }
+      parent = a;
+    }
+    return true;
+  }
 
   // Evaluates one subtask instance (no root bookkeeping); useful for tests and for refinement.
   Evaluation evaluate(const Action& task, const S& s) {
@@ -350,6 +380,12 @@ class MaxqPlanner {
   // legal default, the root's children are tried in order. O(depth x branching) checks, no
   // terminal-state evaluation.
   void complete_branch(const Action& root, const S& s, Evaluation& e) {
+    if (e.cut && hint_.size > 0 && legal(root, s, hint_)) {
+      e.branch = hint_;
+      e.value = dom_.fallback(hint_.steps[0], s);
+      stats_.defaulted = stats_.hinted = true;
+      return;
+    }
     if (e.branch.size > 0 && dom_.is_primitive(e.branch.primitive().task)) return;
     Branch b = e.branch;
     const Action from = b.size > 0 ? b.steps[static_cast<std::size_t>(b.size - 1)] : root;
@@ -415,6 +451,7 @@ class MaxqPlanner {
   std::uint64_t generation_ = 0;
   std::int64_t deadline_ns_ = kNoDeadline;
   std::vector<int> depth_;
+  Branch hint_;
   MaxqStats stats_;
   std::vector<ChildValue> root_children_;
   std::vector<std::vector<Action>> kid_pool_;

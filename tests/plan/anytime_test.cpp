@@ -120,6 +120,28 @@ TEST(PlanAnytime, AmpleBudgetGivesTheUnbudgetedChoice) {
   }
 }
 
+TEST(PlanAnytime, ZeroBudgetReturnsThePreviousDecisionWhileItIsLegal) {
+  Env e;
+  FreeKickPlanner pl(e.book, e.opp, e.rules, all60());
+  const FkState s = corner_state(e.rules.field);
+  const Decision full = pl.decide(s, 0);
+  ASSERT_TRUE(full.valid);
+  Decision d = pl.decide_within(s, 0, nullptr, 0.0);
+  EXPECT_TRUE(d.hinted);
+  EXPECT_EQ(pl.check_decision(d, s), "");
+  EXPECT_EQ(d.routine, full.routine);
+  EXPECT_EQ(d.branch_names, full.branch_names);
+  // Its routine no longer offered: the default order, still legal.
+  std::vector<int> others;
+  for (int k = 0; k < static_cast<int>(e.book.routines.size()); ++k)
+    if (k != full.routine) others.push_back(k);
+  d = pl.decide_within(s, 0, &others, 0.0);
+  EXPECT_FALSE(d.hinted);
+  EXPECT_TRUE(d.defaulted);
+  EXPECT_NE(d.routine, full.routine);
+  EXPECT_EQ(pl.check_decision(d, s), "");
+}
+
 TEST(PlanAnytime, DefaultRespectsTheOpponentsInitialAction) {
   Env e;
   e.opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"initial_action": {"type": "pass"}})"), "t");

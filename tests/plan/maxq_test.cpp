@@ -319,6 +319,34 @@ TEST(PlanMaxq, StopModePastDeadlineReturnsTheLegalDefaultBranch) {
   EXPECT_NEAR(full.value, dom.value_iteration({0, false, false}), 1e-3);
 }
 
+TEST(PlanMaxq, StopModeReturnsTheHintOnlyWhileItIsLegal) {
+  Taxi dom(4, 0);
+  MaxqConfig cfg;
+  cfg.depth_limit = {2, 2, 2, 15, 0, 0, 0, 0};
+  cfg.budget_mode = BudgetMode::kStop;
+  MaxqPlanner<TaxiState> p(dom, cfg);
+  Branch put;  // Put -> Nav(0) -> Left: legal only while carrying the passenger
+  put.steps[0] = {kPut, 0};
+  put.steps[1] = {kNav, 0};
+  put.steps[2] = {kLeft, 0};
+  put.size = 3;
+  p.set_hint(put);
+  auto e = p.plan_until({kRoot, 0}, {3, true, false}, 0);
+  EXPECT_TRUE(p.stats().hinted);
+  EXPECT_EQ(e.branch.steps[0].task, kPut);
+  EXPECT_EQ(e.branch.primitive().task, kLeft);
+  // Without the passenger Put is not active: the default order instead (Get -> Nav(4) -> Left).
+  e = p.plan_until({kRoot, 0}, {3, false, false}, 0);
+  EXPECT_FALSE(p.stats().hinted);
+  EXPECT_TRUE(p.stats().defaulted);
+  EXPECT_EQ(e.branch.steps[0].task, kGet);
+  EXPECT_TRUE(p.legal({kRoot, 0}, {3, false, false}, e.branch));
+  EXPECT_FALSE(p.legal({kRoot, 0}, {3, false, false}, put));
+  // A hint that stops above a primitive is not legal either.
+  put.size = 2;
+  EXPECT_FALSE(p.legal({kRoot, 0}, {3, true, false}, put));
+}
+
 // A primitive that breaks a rule (-inf) is skipped by the default order.
 class TaxiNoLeft : public Taxi {
  public:
