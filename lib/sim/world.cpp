@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "core/error.hpp"
+#if SSLKIT_SIM_AVX2
+#include <immintrin.h>
+#endif
 #include "sslkit.pb.h"
 
 namespace sslkit::sim {
@@ -83,6 +87,23 @@ World::World(WorldConfig cfg) : cfg_(std::move(cfg)), t_(cfg_.start_time) {
   max_radius_ = std::max(cfg_.robot_blue.radius, cfg_.robot_yellow.radius);
   max_speed_ = std::max(cfg_.robot_blue.vel_max, cfg_.robot_yellow.vel_max);
   traj_t0_ = t_;
+#if SSLKIT_SIM_AVX2
+  __builtin_cpu_init();  // may run before main (static worlds)
+  use_avx2_ = cfg_.vector_robots && __builtin_cpu_supports("avx2");
+#endif
+  const Field& f = field();
+  for (TeamColor team : {TeamColor::kBlue, TeamColor::kYellow}) {
+    const RobotSpec& s = spec_of(team);
+    MotionConsts& m = motion_[static_cast<int>(team)];
+    m.vmax = s.vel_max;
+    m.vmax2 = s.vel_max * s.vel_max;
+    m.acc_dt = s.acc * cfg_.dt;
+    m.brake_dt = s.brake * cfg_.dt;
+    m.wmax = s.vel_angular_max;
+    m.accw_dt = s.acc_angular * cfg_.dt;
+    m.xw = f.half_length() + f.boundary_width_goal_line - s.radius;
+    m.yw = f.half_width() + f.boundary_width - s.radius;
+  }
 }
 
 int World::add_robot(TeamColor team, std::uint32_t id, const Vec2& pos, double orientation) {
@@ -202,51 +223,248 @@ void World::step_for(double seconds) {
 // ---------------------------------------------------------------- robots
 
 void World::step_robots(double dt) {
-  const Field& f = field();
+  // Robots at rest and told to stay are skipped. The others are stepped four at a
+  // time in AVX2 lanes when the CPU has them (step_robots_avx2), else one by one
+  // (step_robot). Both do the same IEEE operations in the same order (no FMA), so
+  // the results are identical bit for bit (tests/sim compares the two paths).
+  int active[2 * kMaxRobotsPerTeam];
+  int n = 0;
   for (int i : sorted_) {
-    SimRobot& r = robots_[i];
-    const RobotSpec& s = *r.spec;
-    if (r.cmd.vel_angular == 0 && r.vel_angular == 0 && r.cmd.vel.x() == 0 && r.cmd.vel.y() == 0 &&
-        r.vel.x() == 0 && r.vel.y() == 0)
-      continue;  // at rest and told to stay
-    Vec2 target = r.cmd.vel;
-    double w_target = r.cmd.vel_angular;
-    if (cfg_.command_timeout > 0 && t_ - r.cmd_time > cfg_.command_timeout) {
-      target.setZero();
-      w_target = 0;
+    const SimRobot& r = robots_[i];
+    // Most robots turn or move: test those first and stop at the first non-zero.
+    if (r.vel_angular == 0 && r.vel.x() == 0 && r.vel.y() == 0 && r.cmd.vel_angular == 0 &&
+        r.cmd.vel.x() == 0 && r.cmd.vel.y() == 0)
+      continue;
+    active[n++] = i;
+  }
+#if SSLKIT_SIM_AVX2
+  if (use_avx2_) {
+    SimRobot* group[4];
+    for (int k = 0; k < n; k += 4) {
+      for (int l = 0; l < 4; ++l) group[l] = k + l < n ? &robots_[active[k + l]] : &pad_[l - 1];
+      step_robots_avx2(group, dt);
     }
-    if (r.cmd.frame == SimCommand::Frame::kLocal) target = to_global(r, target);
-    double t2 = target.squaredNorm();
-    if (t2 > s.vel_max * s.vel_max) {
-      target *= s.vel_max / std::sqrt(t2);
-      t2 = s.vel_max * s.vel_max;
+    return;
+  }
+#endif
+  for (int k = 0; k < n; ++k) step_robot(robots_[active[k]], dt);
+}
+
+void World::step_robot(SimRobot& r, double dt) {
+  double vx = r.vel.x(), vy = r.vel.y(), w = r.vel_angular;
+  double tx = r.cmd.vel.x(), ty = r.cmd.vel.y(), wt = r.cmd.vel_angular;
+  const MotionConsts& m = motion_[static_cast<int>(r.team)];
+  if (cfg_.command_timeout > 0 && t_ - r.cmd_time > cfg_.command_timeout) [[unlikely]] {
+    tx = 0;
+    ty = 0;
+    wt = 0;
+  }
+  if (r.cmd.frame == SimCommand::Frame::kLocal) {
+    double gx = tx * r.cos_o - ty * r.sin_o, gy = tx * r.sin_o + ty * r.cos_o;
+    tx = gx;
+    ty = gy;
+  }
+  double t2 = tx * tx + ty * ty;
+  if (t2 > m.vmax2) [[unlikely]] {
+    double f = m.vmax / std::sqrt(t2);
+    tx *= f;
+    ty *= f;
+    t2 = m.vmax2;
+  }
+  if (tx != vx || ty != vy) {
+    // Bounded acceleration (braking when the target is slower): move towards the target.
+    double lim = t2 >= vx * vx + vy * vy ? m.acc_dt : m.brake_dt;
+    double dx = tx - vx, dy = ty - vy, n2 = dx * dx + dy * dy;
+    if (n2 <= lim * lim) {
+      vx = tx;
+      vy = ty;
+    } else {
+      double f = lim / std::sqrt(n2);
+      vx += dx * f;
+      vy += dy * f;
     }
-    if (target != r.vel) {
-      double limit = (t2 >= r.vel.squaredNorm() ? s.acc : s.brake) * dt;
-      approach(r.vel, target, limit);
+  }
+  wt = std::clamp(wt, -m.wmax, m.wmax);
+  if (wt != w) w += std::clamp(wt - w, -m.accw_dt, m.accw_dt);
+  r.vel_angular = w;
+  if (vx != 0 || vy != 0) {
+    double px = r.pos.x() + vx * dt, py = r.pos.y() + vy * dt;
+    // Field walls: a robot stops at the wall (the carpet ends there).
+    if (std::abs(px) > m.xw) [[unlikely]] {
+      px = std::copysign(m.xw, px);
+      vx = 0;
     }
-    w_target = std::clamp(w_target, -s.vel_angular_max, s.vel_angular_max);
-    if (w_target != r.vel_angular) {
-      double dw = w_target - r.vel_angular, lim = s.acc_angular * dt;
-      r.vel_angular += std::clamp(dw, -lim, lim);
+    if (std::abs(py) > m.yw) [[unlikely]] {
+      py = std::copysign(m.yw, py);
+      vy = 0;
     }
-    if (r.vel.x() != 0 || r.vel.y() != 0) {
-      r.pos += r.vel * dt;
-      // Field walls: a robot stops at the wall (the carpet ends there).
-      double xw = f.half_length() + f.boundary_width_goal_line - s.radius;
-      double yw = f.half_width() + f.boundary_width - s.radius;
-      if (std::abs(r.pos.x()) > xw) {
-        r.pos.x() = std::copysign(xw, r.pos.x());
+    r.pos.x() = px;
+    r.pos.y() = py;
+  }
+  r.vel.x() = vx;
+  r.vel.y() = vy;
+  if (w != 0) rotate_robot(r, w * dt);
+}
+
+#if SSLKIT_SIM_AVX2
+namespace {
+
+#define SSLKIT_AVX2 __attribute__((target("avx2")))
+using V4 = __m256d;  // lane l: robot group[l]
+
+// (p0[0], p0[1]) .. (p3[0], p3[1]) -> x = (p0[0] .. p3[0]), y = (p0[1] .. p3[1]).
+SSLKIT_AVX2 inline void load_xy(SimRobot* const g[4], std::size_t off, V4& x, V4& y) {
+  auto at = [&](int l) { return reinterpret_cast<const double*>(reinterpret_cast<const char*>(g[l]) + off); };
+  V4 a = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(at(0))), _mm_loadu_pd(at(2)), 1);
+  V4 b = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(at(1))), _mm_loadu_pd(at(3)), 1);
+  x = _mm256_unpacklo_pd(a, b);
+  y = _mm256_unpackhi_pd(a, b);
+}
+SSLKIT_AVX2 inline void store_xy(SimRobot* const g[4], std::size_t off, V4 x, V4 y) {
+  auto at = [&](int l) { return reinterpret_cast<double*>(reinterpret_cast<char*>(g[l]) + off); };
+  V4 a = _mm256_unpacklo_pd(x, y), b = _mm256_unpackhi_pd(x, y);
+  _mm_storeu_pd(at(0), _mm256_castpd256_pd128(a));
+  _mm_storeu_pd(at(2), _mm256_extractf128_pd(a, 1));
+  _mm_storeu_pd(at(1), _mm256_castpd256_pd128(b));
+  _mm_storeu_pd(at(3), _mm256_extractf128_pd(b, 1));
+}
+// m ? y : x per lane.
+SSLKIT_AVX2 inline V4 sel(V4 m, V4 y, V4 x) { return _mm256_blendv_pd(x, y, m); }
+// std::clamp(v, lo, hi) with its exact semantics.
+SSLKIT_AVX2 inline V4 clamp4(V4 v, V4 lo, V4 hi) {
+  return sel(_mm256_cmp_pd(v, lo, _CMP_LT_OQ), lo, sel(_mm256_cmp_pd(hi, v, _CMP_LT_OQ), hi, v));
+}
+// Per-lane team constant: y in the yellow lanes, b elsewhere.
+SSLKIT_AVX2 inline V4 team_lanes(V4 yellow, double b, double y) {
+  return _mm256_blendv_pd(_mm256_set1_pd(b), _mm256_set1_pd(y), yellow);
+}
+SSLKIT_AVX2 inline V4 abs4(V4 v) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v); }
+SSLKIT_AVX2 inline V4 neg4(V4 v) { return _mm256_xor_pd(_mm256_set1_pd(-0.0), v); }
+
+static_assert(offsetof(SimRobot, vel_angular) == offsetof(SimRobot, orientation) + sizeof(double));
+static_assert(offsetof(SimRobot, sin_o) == offsetof(SimRobot, cos_o) + sizeof(double));
+constexpr std::size_t kOffPos = offsetof(SimRobot, pos), kOffVel = offsetof(SimRobot, vel);
+constexpr std::size_t kOffOrient = offsetof(SimRobot, orientation), kOffCos = offsetof(SimRobot, cos_o);
+constexpr std::size_t kOffCmdVel = offsetof(SimRobot, cmd) + offsetof(SimCommand, vel);
+constexpr std::size_t kOffCmdW = offsetof(SimRobot, cmd) + offsetof(SimCommand, vel_angular);
+
+}  // namespace
+
+SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
+  // step_robot() for four robots: each operation is the same lane by lane, each branch
+  // a per-lane select; the rare cases (walls, large turns) are finished in scalar code.
+  const V4 zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vdt = _mm256_set1_pd(dt);
+  V4 vx, vy, o0, w, tx, ty, co, si, px0, py0, wt, unused;
+  load_xy(g, kOffVel, vx, vy);
+  load_xy(g, kOffOrient, o0, w);
+  load_xy(g, kOffCmdVel, tx, ty);
+  load_xy(g, kOffCos, co, si);
+  load_xy(g, kOffPos, px0, py0);
+  static_assert(offsetof(SimCommand, kick_speed) == offsetof(SimCommand, vel_angular) + sizeof(double));
+  load_xy(g, kOffCmdW, wt, unused);
+  // Per-lane limits: the yellow team's where the robot is yellow.
+  const V4 yellow = _mm256_castsi256_pd(_mm256_set_epi64x(
+      -std::int64_t{g[3]->team == TeamColor::kYellow}, -std::int64_t{g[2]->team == TeamColor::kYellow},
+      -std::int64_t{g[1]->team == TeamColor::kYellow}, -std::int64_t{g[0]->team == TeamColor::kYellow}));
+  const MotionConsts& mb = motion_[0];
+  const MotionConsts& my = motion_[1];
+  if (cfg_.command_timeout > 0) [[unlikely]] {
+    V4 age = _mm256_sub_pd(_mm256_set1_pd(t_), _mm256_set_pd(g[3]->cmd_time, g[2]->cmd_time, g[1]->cmd_time, g[0]->cmd_time));
+    V4 stale = _mm256_cmp_pd(age, _mm256_set1_pd(cfg_.command_timeout), _CMP_GT_OQ);
+    tx = _mm256_andnot_pd(stale, tx);
+    ty = _mm256_andnot_pd(stale, ty);
+    wt = _mm256_andnot_pd(stale, wt);
+  }
+  constexpr auto kLocal = SimCommand::Frame::kLocal;
+  if (g[0]->cmd.frame == kLocal || g[1]->cmd.frame == kLocal || g[2]->cmd.frame == kLocal || g[3]->cmd.frame == kLocal) {
+    V4 local = _mm256_castsi256_pd(_mm256_set_epi64x(
+        -std::int64_t{g[3]->cmd.frame == kLocal}, -std::int64_t{g[2]->cmd.frame == kLocal},
+        -std::int64_t{g[1]->cmd.frame == kLocal}, -std::int64_t{g[0]->cmd.frame == kLocal}));
+    V4 gx = _mm256_sub_pd(_mm256_mul_pd(tx, co), _mm256_mul_pd(ty, si));
+    V4 gy = _mm256_add_pd(_mm256_mul_pd(tx, si), _mm256_mul_pd(ty, co));
+    tx = sel(local, gx, tx);
+    ty = sel(local, gy, ty);
+  }
+  V4 t2 = _mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty));
+  const V4 vmax2 = team_lanes(yellow, mb.vmax2, my.vmax2);
+  V4 over = _mm256_cmp_pd(t2, vmax2, _CMP_GT_OQ);
+  if (_mm256_movemask_pd(over)) [[unlikely]] {
+    V4 f = _mm256_div_pd(team_lanes(yellow, mb.vmax, my.vmax), _mm256_sqrt_pd(t2));
+    tx = sel(over, _mm256_mul_pd(tx, f), tx);
+    ty = sel(over, _mm256_mul_pd(ty, f), ty);
+    t2 = sel(over, vmax2, t2);
+  }
+  {
+    V4 change = _mm256_or_pd(_mm256_cmp_pd(tx, vx, _CMP_NEQ_UQ), _mm256_cmp_pd(ty, vy, _CMP_NEQ_UQ));
+    V4 v2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
+    V4 lim = sel(_mm256_cmp_pd(t2, v2, _CMP_GE_OQ), team_lanes(yellow, mb.acc_dt, my.acc_dt), team_lanes(yellow, mb.brake_dt, my.brake_dt));
+    V4 dx = _mm256_sub_pd(tx, vx), dy = _mm256_sub_pd(ty, vy);
+    V4 n2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    V4 reach = _mm256_cmp_pd(n2, _mm256_mul_pd(lim, lim), _CMP_LE_OQ);
+    // Lanes that reach the target discard f (they divide by 1, not by sqrt(0)).
+    V4 f = _mm256_div_pd(lim, _mm256_sqrt_pd(sel(reach, one, n2)));
+    V4 nx = sel(reach, tx, _mm256_add_pd(vx, _mm256_mul_pd(dx, f)));
+    V4 ny = sel(reach, ty, _mm256_add_pd(vy, _mm256_mul_pd(dy, f)));
+    vx = sel(change, nx, vx);
+    vy = sel(change, ny, vy);
+  }
+  {
+    V4 wmax = team_lanes(yellow, mb.wmax, my.wmax), accw = team_lanes(yellow, mb.accw_dt, my.accw_dt);
+    wt = clamp4(wt, neg4(wmax), wmax);
+    V4 dw = clamp4(_mm256_sub_pd(wt, w), neg4(accw), accw);
+    w = sel(_mm256_cmp_pd(wt, w, _CMP_NEQ_UQ), _mm256_add_pd(w, dw), w);
+  }
+  V4 moving = _mm256_or_pd(_mm256_cmp_pd(vx, zero, _CMP_NEQ_UQ), _mm256_cmp_pd(vy, zero, _CMP_NEQ_UQ));
+  V4 px = sel(moving, _mm256_add_pd(px0, _mm256_mul_pd(vx, vdt)), px0);
+  V4 py = sel(moving, _mm256_add_pd(py0, _mm256_mul_pd(vy, vdt)), py0);
+  V4 wall = _mm256_and_pd(moving, _mm256_or_pd(_mm256_cmp_pd(abs4(px), team_lanes(yellow, mb.xw, my.xw), _CMP_GT_OQ),
+                                               _mm256_cmp_pd(abs4(py), team_lanes(yellow, mb.yw, my.yw), _CMP_GT_OQ)));
+  // Heading: rotate_robot()'s small-angle rotation in the turning lanes.
+  V4 turning = _mm256_cmp_pd(w, zero, _CMP_NEQ_UQ);
+  V4 delta = _mm256_mul_pd(w, vdt);
+  const V4 pi = _mm256_set1_pd(kPi), two_pi = _mm256_set1_pd(2 * kPi);
+  V4 o = _mm256_add_pd(o0, delta);
+  o = sel(_mm256_cmp_pd(o, pi, _CMP_GT_OQ), _mm256_sub_pd(o, two_pi), o);
+  o = sel(_mm256_cmp_pd(o, neg4(pi), _CMP_LE_OQ), _mm256_add_pd(o, two_pi), o);
+  V4 d2 = _mm256_mul_pd(delta, delta);
+  V4 cd = _mm256_add_pd(_mm256_sub_pd(one, _mm256_mul_pd(_mm256_set1_pd(0.5), d2)),
+                        _mm256_mul_pd(_mm256_mul_pd(d2, d2), _mm256_set1_pd(1.0 / 24)));
+  V4 sd = _mm256_mul_pd(delta, _mm256_sub_pd(one, _mm256_mul_pd(d2, _mm256_set1_pd(1.0 / 6))));
+  V4 c = _mm256_sub_pd(_mm256_mul_pd(co, cd), _mm256_mul_pd(si, sd));
+  V4 s = _mm256_add_pd(_mm256_mul_pd(si, cd), _mm256_mul_pd(co, sd));
+  V4 nk = _mm256_sub_pd(_mm256_set1_pd(1.5),
+                        _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(_mm256_mul_pd(c, c), _mm256_mul_pd(s, s))));
+  co = sel(turning, _mm256_mul_pd(c, nk), co);
+  si = sel(turning, _mm256_mul_pd(s, nk), si);
+  o = sel(turning, o, o0);
+  V4 big = _mm256_and_pd(turning, _mm256_cmp_pd(abs4(delta), _mm256_set1_pd(0.05), _CMP_GT_OQ));
+  store_xy(g, kOffVel, vx, vy);
+  store_xy(g, kOffPos, px, py);
+  store_xy(g, kOffOrient, o, w);
+  store_xy(g, kOffCos, co, si);
+  const int wall_m = _mm256_movemask_pd(wall), big_m = _mm256_movemask_pd(big);
+  if ((wall_m | big_m) == 0) [[likely]]
+    return;
+  for (int l = 0; l < 4; ++l) {
+    SimRobot& r = *g[l];
+    if (wall_m & (1 << l)) {
+      const MotionConsts& m = motion_[static_cast<int>(r.team)];
+      if (std::abs(r.pos.x()) > m.xw) {
+        r.pos.x() = std::copysign(m.xw, r.pos.x());
         r.vel.x() = 0;
       }
-      if (std::abs(r.pos.y()) > yw) {
-        r.pos.y() = std::copysign(yw, r.pos.y());
+      if (std::abs(r.pos.y()) > m.yw) {
+        r.pos.y() = std::copysign(m.yw, r.pos.y());
         r.vel.y() = 0;
       }
     }
-    if (r.vel_angular != 0) rotate_robot(r, r.vel_angular * dt);
+    if (big_m & (1 << l)) {
+      r.cos_o = std::cos(r.orientation);
+      r.sin_o = std::sin(r.orientation);
+    }
   }
 }
+#endif
 
 void World::rotate_robot(SimRobot& r, double delta) {
   r.orientation += delta;

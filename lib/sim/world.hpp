@@ -9,8 +9,9 @@
 //   w.set_command(r, SimCommand::global({1, 0}, 0));
 //   w.step_for(1.0);
 //
-// Hot path: step() allocates nothing and uses no trigonometry for robots that do
-// not turn; a 12-robot step costs ~0.1-0.2 us (bench/sim_bench.cpp).
+// Hot path: step() allocates nothing and uses no trigonometry for small turns;
+// moving robots are stepped four at a time in AVX2 lanes when the CPU has them,
+// bit-identical to the one-by-one path (bench/sim_bench.cpp, tests/sim).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -21,6 +22,16 @@
 #include "geom/rules.hpp"
 #include "geom/vec.hpp"
 #include "model/ball_model.hpp"
+
+// x86-64 with GCC or Clang: robots can be stepped four at a time in AVX2 lanes
+// (chosen at run time). Define SSLKIT_SIM_AVX2=0 to build without.
+#if !defined(SSLKIT_SIM_AVX2)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define SSLKIT_SIM_AVX2 1
+#else
+#define SSLKIT_SIM_AVX2 0
+#endif
+#endif
 
 namespace sslkit {
 class WorldState;
@@ -134,6 +145,9 @@ struct WorldConfig {
   double command_timeout = 0;       // [s] robots stop without a fresh command; 0 = never
   bool cap_kick_to_rules = true;    // clamp kicks to rules.max_ball_speed (else hardware only)
   double start_time = 0;            // [s] value of time() at construction (e.g. a Unix epoch)
+  // Step moving robots four at a time in AVX2 lanes when the CPU has them. The
+  // results are bit-identical to the one-by-one path (false), which tests compare.
+  bool vector_robots = true;
 };
 
 class World {
@@ -145,6 +159,8 @@ class World {
   double time() const { return t_; }
   double dt() const { return cfg_.dt; }
   std::uint64_t steps() const { return steps_; }
+  // True when robots are stepped in AVX2 lanes (config().vector_robots and the CPU has them).
+  bool vector_robots_active() const { return use_avx2_; }
 
   // ---- robots
   // Adds (or re-places) robot `id` of `team`; returns its index (stable for the
@@ -184,6 +200,8 @@ class World {
 
  private:
   void step_robots(double dt);
+  void step_robot(SimRobot& r, double dt);
+  void step_robots_avx2(SimRobot* const group[4], double dt);
   void collide_robots();
   bool resolve_pair(int a, int b, bool report);
   static inline void rotate_robot(SimRobot& r, double delta);
@@ -198,7 +216,16 @@ class World {
     return t == TeamColor::kBlue ? cfg_.robot_blue : cfg_.robot_yellow;
   }
 
+  // Per-team motion limits of one step, derived once from the spec, the field and dt.
+  struct MotionConsts {
+    double vmax, vmax2;      // [m/s], its square
+    double acc_dt, brake_dt; // [m/s] speed change per step
+    double wmax, accw_dt;    // [rad/s], [rad/s] per step
+    double xw, yw;           // [m] largest |x|, |y| of a robot centre (field walls)
+  };
+
   WorldConfig cfg_;
+  std::array<MotionConsts, 2> motion_{};
   double t_ = 0;
   std::uint64_t steps_ = 0;
   std::vector<SimRobot> robots_;
@@ -216,6 +243,8 @@ class World {
   double max_radius_ = 0.09;
   double max_speed_ = 3.0;  // [m/s] bound on every robot's speed
   std::uint64_t next_collision_check_ = 0;  // step index of the next robot-robot check
+  bool use_avx2_ = false;  // cfg_.vector_robots and the CPU has AVX2
+  SimRobot pad_[3];        // robots at rest that fill the last group of four (stay at rest)
 };
 
 }  // namespace sslkit::sim

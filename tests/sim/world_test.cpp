@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "core/rng.hpp"
 #include "sslkit.pb.h"
 
@@ -240,6 +242,97 @@ TEST(SimWorld, TruthHasAllObjects) {
   EXPECT_EQ(s.robots(0).id().team(), BLUE);
   EXPECT_FLOAT_EQ(s.balls(0).pos().x(), 0.1f);
   EXPECT_NEAR(s.field().length(), 9.0, 1e-6);
+}
+
+}  // namespace sslkit::sim
+
+namespace sslkit::sim {
+namespace {
+
+// Every double of every robot and of the ball, compared bit for bit.
+void expect_same_bits(const World& a, const World& b, int step) {
+  ASSERT_EQ(a.robots().size(), b.robots().size());
+  auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  for (std::size_t i = 0; i < a.robots().size(); ++i) {
+    const SimRobot& p = a.robots()[i];
+    const SimRobot& q = b.robots()[i];
+    const double pv[] = {p.pos.x(), p.pos.y(), p.vel.x(), p.vel.y(), p.orientation, p.vel_angular, p.cos_o, p.sin_o};
+    const double qv[] = {q.pos.x(), q.pos.y(), q.vel.x(), q.vel.y(), q.orientation, q.vel_angular, q.cos_o, q.sin_o};
+    for (int k = 0; k < 8; ++k)
+      ASSERT_TRUE(same(pv[k], qv[k])) << "robot " << i << " field " << k << " step " << step << ": " << pv[k]
+                                      << " vs " << qv[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(same(a.ball().pos[k], b.ball().pos[k])) << "ball pos " << k << " step " << step;
+    ASSERT_TRUE(same(a.ball().vel[k], b.ball().vel[k])) << "ball vel " << k << " step " << step;
+  }
+}
+
+WorldConfig lane_config(bool vector, double dt) {
+  WorldConfig c;
+  c.rules = RuleSet::division_b();
+  c.dt = dt;
+  c.command_timeout = 25 * dt;  // commands come every 10 steps: some go stale
+  c.robot_yellow.acc = 2.5;
+  c.robot_yellow.brake = 4.0;
+  c.robot_yellow.vel_max = 2.0;
+  c.robot_yellow.vel_angular_max = 12.0;
+  c.robot_yellow.radius = 0.085;
+  c.vector_robots = vector;
+  return c;
+}
+
+}  // namespace
+
+TEST(SimWorld, VectorRobotStepIsBitIdenticalToScalar) {
+  // dt 10 ms: turns above 0.05 rad per step take the exact sin/cos branch too.
+  for (double dt : {0.001, 0.01}) {
+    World v(lane_config(true, dt)), s(lane_config(false, dt));
+    EXPECT_FALSE(s.vector_robots_active());
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (__builtin_cpu_supports("avx2")) {
+      EXPECT_TRUE(v.vector_robots_active());
+    }
+#endif
+    if (!v.vector_robots_active()) GTEST_SKIP() << "no AVX2 on this CPU: both worlds use the scalar step";
+    Rng place(5);
+    for (World* w : {&v, &s}) {
+      Rng r = place;
+      for (int i = 0; i < 13; ++i) {
+        // Some robots start next to a wall, facing it.
+        Vec2 p = i < 3 ? Vec2(r.uniform(-1, 1), 3.0 + 0.2 * i) : Vec2(r.uniform(-4.5, 4.5), r.uniform(-3, 3));
+        w->add_robot(i % 2 ? TeamColor::kYellow : TeamColor::kBlue, static_cast<std::uint32_t>(i / 2), p,
+                     r.uniform(-3.1, 3.1));
+      }
+      w->teleport_ball({0.3, 0.2, 0}, {1.5, -0.5, 0});
+    }
+    // 13 robots (the last group of four is padded), random commands for both worlds in
+    // lock step: local and global frames, above the speed and turn limits, braking,
+    // stops (robots at rest), stale commands (timeout), robots driven into a wall,
+    // different limits per team, robot and ball contacts.
+    Rng cv(11);
+    const int steps = dt < 0.002 ? 3000 : 1000;
+    int n = static_cast<int>(v.robots().size());
+    for (int st = 0; st < steps; ++st) {
+      if (st % 10 == 0) {
+        for (int i = 0; i < n; ++i) {
+          if (cv.chance(0.15)) continue;
+          double kind = cv.uniform();
+          Vec2 vel(cv.uniform(-4.5, 4.5), cv.uniform(-4.5, 4.5));
+          double wz = cv.uniform(-30, 30);
+          SimCommand c = kind < 0.4 ? SimCommand::global(vel, wz) : kind < 0.8 ? SimCommand::local(vel, wz) : SimCommand::stop();
+          if (cv.chance(0.1)) c.vel_angular = 0;
+          if (i < 3 && st < 500) c = SimCommand::global({0, 3.0}, 0);  // into the wall
+          v.set_command(i, c);
+          s.set_command(i, c);
+        }
+      }
+      v.step();
+      s.step();
+      expect_same_bits(v, s, st);
+      if (HasFatalFailure()) return;
+    }
+  }
 }
 
 }  // namespace sslkit::sim
