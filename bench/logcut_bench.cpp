@@ -101,17 +101,17 @@ void BM_Cutter(benchmark::State& st) {
       Item it;
       it.rec.t_ns = t + c;
       it.rec.type = 4;
-      it.rec.payload = vision_packet(c);
+      it.set_payload(vision_packet(c));
       items.push_back(it);
     }
     Item r;
     r.rec.t_ns = t + 5;
     r.rec.type = 3;
-    r.rec.payload = referee_packet(cmds[(f / 600) % 6], static_cast<unsigned>(f / 600));
+    r.set_payload(referee_packet(cmds[(f / 600) % 6], static_cast<unsigned>(f / 600)));
     items.push_back(r);
   }
   std::uint64_t bytes = 0;
-  for (const auto& i : items) bytes += i.rec.payload.size();
+  for (const auto& i : items) bytes += i.payload().size();
   for (auto _ : st) {
     NullSink sink;
     CutOptions o;
@@ -127,7 +127,7 @@ void BM_Cutter(benchmark::State& st) {
     for (const auto& i : items) {
       work.rec.t_ns = i.rec.t_ns;
       work.rec.type = i.rec.type;
-      work.rec.payload.assign(i.rec.payload);  // as a reader delivers it
+      work.borrow(i.payload());  // as a reader delivers it: a view into its buffer
       cut.push(work);
     }
     cut.finish();

@@ -193,7 +193,7 @@ bool LogReader::next(LogRecord& rec) {
   return true;
 }
 
-bool LogReader::next_view(LogRecordView& rec) {
+bool LogReader::next_view_checked(LogRecordView& rec) {
   while (!stopped_) {
     std::size_t avail = fill(kRecordHeaderSize);
     std::uint64_t at = offset();

@@ -84,7 +84,7 @@ class LogReader {
   bool next(LogRecord& rec);
   // The same without copying: `payload` points into the reader's buffer and stays
   // valid until the next call of next(), next_view() or seek().
-  bool next_view(LogRecordView& rec);
+  inline bool next_view(LogRecordView& rec);
 
   std::int32_t version() const { return version_; }
   const std::string& name() const;
@@ -107,6 +107,7 @@ class LogReader {
  private:
   void init();
   std::size_t fill(std::size_t want);  // bytes available from pos_, at least want unless EOF
+  bool next_view_checked(LogRecordView& rec);  // every case: damage, refills, the index
   bool plausible(std::int64_t t, std::int32_t type, std::int64_t size) const;
   bool resync_from(std::uint64_t damage_begin, const std::string& why);
   void report(std::uint64_t begin, std::uint64_t end, std::string what);
@@ -172,7 +173,7 @@ std::optional<std::vector<std::uint64_t>> read_index(const std::string& path);
 // Returns the number of records indexed.
 std::uint64_t append_index(const std::string& path);
 
-// Big-endian helpers (the container's byte order). Inline: called twice per record.
+// Big-endian helpers (the container's byte order). Inline: called three times per record.
 inline void put_be64(char* p, std::uint64_t v) {
   v = __builtin_bswap64(v);
   std::memcpy(p, &v, 8);
@@ -190,6 +191,39 @@ inline std::uint32_t get_be32(const char* p) {
   std::uint32_t v;
   std::memcpy(&v, p, 4);
   return __builtin_bswap32(v);
+}
+
+// The common case inline (a cut of a raw log spends most of its own time here):
+// a whole record already in the buffer whose header passes the same checks as
+// plausible() with a previous record known. Anything else (a refill, the index,
+// Qt's null size, damage) takes the full path.
+inline bool LogReader::next_view(LogRecordView& rec) {
+  const std::size_t avail = end_ - pos_;
+  if (have_last_t_ && !stopped_ && avail >= kRecordHeaderSize) {
+    const char* p = buf_.data() + pos_;
+    const auto t = static_cast<std::int64_t>(get_be64(p));
+    const auto type = static_cast<std::int32_t>(get_be32(p + 8));
+    const auto size = static_cast<std::int32_t>(get_be32(p + 12));
+    const std::uint64_t dt = t > last_t_ ? static_cast<std::uint64_t>(t) - static_cast<std::uint64_t>(last_t_)
+                                         : static_cast<std::uint64_t>(last_t_) - static_cast<std::uint64_t>(t);
+    if (size >= 0 && static_cast<std::size_t>(size) <= opts_.max_record &&
+        avail - kRecordHeaderSize >= static_cast<std::size_t>(size) && type >= 0 && type <= opts_.max_type &&
+        type != static_cast<std::int32_t>(LogType::kIndex2021) &&
+        dt <= static_cast<std::uint64_t>(opts_.resync_window_ns)) {
+      rec.t_ns = t;
+      rec.type = type;
+      rec.offset = base_ + pos_;
+      rec.payload = std::string_view(p + kRecordHeaderSize, static_cast<std::size_t>(size));
+      pos_ += kRecordHeaderSize + static_cast<std::size_t>(size);
+      // The next header is a few hundred bytes on, past what the hardware prefetcher
+      // guesses; asking for it now hides the miss behind the caller's work.
+      __builtin_prefetch(buf_.data() + pos_);
+      last_t_ = t;
+      ++records_;
+      return true;
+    }
+  }
+  return next_view_checked(rec);
 }
 
 }  // namespace sslkit

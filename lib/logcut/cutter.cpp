@@ -12,6 +12,7 @@ constexpr std::int64_t kForever = INT64_MAX;
 
 Cutter::Cutter(CutOptions opts, SegmentSink& sink) : o_(std::move(opts)), sink_(sink) {
   cmd_mode_ = !o_.commands.empty();
+  needs_referee_ = cmd_mode_ || !o_.stages.empty() || !o_.team.empty();
 }
 
 bool Cutter::kind_selected(int type) const {
@@ -87,7 +88,7 @@ void Cutter::evict_front() {
   buffer_.pop_front();
 }
 
-void Cutter::push(Item& item) {
+void Cutter::push(const Item& item) {
   const int type = item.rec.type;
   if (type == kIndexType) {
     ++stats_.index_dropped;
@@ -101,8 +102,8 @@ void Cutter::push(Item& item) {
     if (o_.from) from_ns_ = o_.from->resolve(start);
     if (o_.to) to_ns_ = o_.to->resolve(start);
   }
-  if (type == kRefereeType) {
-    RefereeUpdate u = ref_.update(item.rec.payload);
+  if (type == kRefereeType && needs_referee_) {
+    RefereeUpdate u = ref_.update(item.payload());
     if (u.parsed && !o_.team.empty() && ref_.colour_of(o_.team) != Colour::kNone) stats_.team_seen = true;
     if (u.parsed && u.new_command && cmd_mode_) on_command(t, ref_.command());
   }
@@ -119,7 +120,7 @@ void Cutter::push(Item& item) {
       b = std::move(spare_.back());
       spare_.pop_back();
     }
-    std::swap(b.item, item);
+    b.item = item;  // a copy: the reader's buffer moves on
     b.flag = flag;
     buffer_bytes_ += footprint(b);
     buffer_.push_back(std::move(b));
@@ -152,8 +153,7 @@ void Cutter::finish() {
 Cutter::GeometrySlot* Cutter::geometry_slot(const Item& item) {
   const int type = item.rec.type;
   if (type != kVisionType && type != kLegacyType) return nullptr;
-  VisionScan s = scan_vision(item.rec.payload, /*detection_fields=*/false);
-  if (!s.ok || !s.has_geometry) return nullptr;
+  if (!vision_has_geometry(item.payload())) return nullptr;
   return &geom_[type == kVisionType ? 1 : 0];
 }
 
@@ -161,7 +161,7 @@ bool Cutter::passes_record_filters(const Item& item) const {
   const int type = item.rec.type;
   if (!kind_selected(type)) return false;
   if (!o_.cameras.empty() && (type == kVisionType || type == kLegacyType)) {
-    VisionScan s = scan_vision(item.rec.payload);
+    VisionScan s = scan_vision(item.payload());
     if (s.ok && s.has_geometry) return true;  // geometry always passes
     if (!s.ok || !s.has_detection) return false;
     return std::find(o_.cameras.begin(), o_.cameras.end(), s.camera_id) != o_.cameras.end();
@@ -174,7 +174,7 @@ void Cutter::emit(const Item& item) {
   ++stats_.items_out;
 }
 
-void Cutter::decide(Item& item, bool active) {
+void Cutter::decide(const Item& item, bool active) {
   GeometrySlot* slot = geometry_slot(item);
   if (active) {
     if (!in_segment_) {
@@ -202,12 +202,7 @@ void Cutter::decide(Item& item, bool active) {
   }
   if (slot) {
     slot->seq = ++geom_seq_;
-    slot->item.rec.t_ns = item.rec.t_ns;
-    slot->item.rec.type = item.rec.type;
-    slot->item.rec.payload.assign(item.rec.payload);
-    slot->item.rec.offset = item.rec.offset;
-    slot->item.input = item.input;
-    slot->item.env = item.env;
+    slot->item = item;  // a copy (reuses the slot's storage)
   }
 }
 

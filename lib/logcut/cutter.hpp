@@ -71,8 +71,9 @@ struct CutStats {
 class Cutter {
  public:
   Cutter(CutOptions opts, SegmentSink& sink);
-  // Feed items in time order. May swap buffers with `item` (keep reusing it).
-  void push(Item& item);
+  // Feed items in time order. A borrowed payload need only stay valid during the
+  // call: what the cutter holds on to (look-behind, geometry) it copies.
+  void push(const Item& item);
   // End of input: closes the open segment.
   void finish();
   // True once the input is past --to: the caller may stop reading.
@@ -105,7 +106,7 @@ class Cutter {
   bool flag_now(std::int64_t t) const;
   bool covered(std::int64_t t) const;
   void on_command(std::int64_t t, int command);
-  void decide(Item& item, bool active);
+  void decide(const Item& item, bool active);
   void emit(const Item& item);
   void evict_front();
   static std::size_t footprint(const Buffered& b);
@@ -124,6 +125,9 @@ class Cutter {
   bool done_ = false;
   bool in_segment_ = false;
   bool cmd_mode_ = false;
+  // Referee messages are followed only when a filter depends on them (a plain time
+  // cut skips the wire scan).
+  bool needs_referee_ = false;
   // The current command window.
   bool has_window_ = false;
   std::int64_t w_start_ = 0, w_end_ = 0;

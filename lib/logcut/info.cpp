@@ -48,7 +48,7 @@ double CameraStats::rate_hz() const {
 }
 
 void InfoCollector::add(const Item& item) {
-  const LogRecord& r = item.rec;
+  const LogRecord& r = item.rec;  // fields; the bytes are item.payload()
   if (r.type == kIndexType) {
     ++info_.index_records;
     return;
@@ -59,7 +59,7 @@ void InfoCollector::add(const Item& item) {
   if (!any_ || r.t_ns > info_.end_ns) info_.end_ns = r.t_ns;
   any_ = true;
   if (r.type == kVisionType || r.type == kLegacyType) {
-    VisionScan s = scan_vision(r.payload);
+    VisionScan s = scan_vision(item.payload());
     if (s.ok && s.has_detection) {
       auto [it, fresh] = cams_.try_emplace(s.camera_id);
       CameraStats& c = it->second;
@@ -70,13 +70,13 @@ void InfoCollector::add(const Item& item) {
       ++c.frames;
       c.last_ns = r.t_ns;
       if (s.balls > 0) {
-        last_ball_payload_.assign(r.payload);
+        last_ball_payload_.assign(item.payload());
         last_ball_t_ = r.t_ns;
         last_ball_type_ = r.type;
       }
     }
   } else if (r.type == kRefereeType) {
-    RefereeUpdate u = ref_.update(r.payload);
+    RefereeUpdate u = ref_.update(item.payload());
     if (!u.parsed) return;
     if (u.names_changed) info_.teams.push_back({r.t_ns, ref_.yellow_name(), ref_.blue_name()});
     if (u.stage_changed) info_.stages.push_back({r.t_ns, ref_.stage()});

@@ -49,18 +49,30 @@ bool Merger::next(Item& out) {
       }
     }
   }
+  if (refill_ >= 0) {
+    const int i = refill_;
+    refill_ = -1;
+    if (sources_[i]->next(heads_[i].item)) {
+      heads_[i].item.input = i;
+      sift_down(0);
+    } else {
+      heads_[i].live = false;
+      heap_[0] = heap_.back();
+      heap_.pop_back();
+      if (!heap_.empty()) sift_down(0);
+    }
+  }
   if (heap_.empty()) return false;
   const int i = heap_[0];
-  std::swap(out, heads_[i].item);  // out's old buffers are reused for the refill
-  if (sources_[i]->next(heads_[i].item)) {
-    heads_[i].item.input = i;
-    sift_down(0);
-  } else {
-    heads_[i].live = false;
-    heap_[0] = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) sift_down(0);
-  }
+  const Item& head = heads_[i].item;
+  out.rec.t_ns = head.rec.t_ns;
+  out.rec.type = head.rec.type;
+  out.rec.offset = head.rec.offset;
+  out.input = i;
+  out.seq = head.seq;
+  out.env = head.env;
+  out.borrow(head.payload());  // valid until the refill at the next call
+  refill_ = i;
   return true;
 }
 

@@ -21,7 +21,7 @@ namespace sslkit::logcut {
 namespace {
 
 // One input: an SSL log read record by record (fast path), or an envelope stream.
-class Input : public ItemSource {
+class Input final : public ItemSource {
  public:
   Input(const std::string& path, bool deliver_index) : path_(path) {
     auto src = open_input(path);
@@ -42,19 +42,27 @@ class Input : public ItemSource {
 
   bool next(Item& out) override {
     if (log_) {
-      if (!log_->next(out.rec)) return false;
+      // Borrowed from the reader's buffer: no copy unless the cutter keeps it.
+      LogRecordView v;
+      if (!log_->next_view(v)) return false;
+      out.rec.t_ns = v.t_ns;
+      out.rec.type = v.type;
+      out.rec.offset = v.offset;
+      out.borrow(v.payload);
       out.env.reset();
       out.seq = seq_++;
       return true;
     }
     auto env = std::make_shared<Envelope>();
     if (!env_->next(*env)) return false;
-    if (!envelope_to_log_record(*env, out.rec)) {
-      out.rec.type = 100 + static_cast<int>(env->payload_case());  // kKindWorld, ...
-      out.rec.payload.clear();
+    if (!envelope_to_log_record(*env, rec_)) {
+      rec_.type = 100 + static_cast<int>(env->payload_case());  // kKindWorld, ...
+      rec_.payload.clear();
     }
     out.rec.t_ns = env->t_ns();
+    out.rec.type = rec_.type;
     out.rec.offset = 0;
+    out.borrow(rec_.payload);  // valid until the next call, like the reader's buffer
     out.seq = seq_++;
     out.env = std::move(env);
     return true;
@@ -76,6 +84,7 @@ class Input : public ItemSource {
   StreamKind kind_ = StreamKind::kEmpty;
   std::unique_ptr<LogReader> log_;
   std::unique_ptr<EnvelopeReader> env_;
+  LogRecord rec_;  // the current envelope as a log record
   std::uint64_t seq_ = 0;
 };
 
@@ -207,11 +216,19 @@ class OutputSink : public SegmentSink {
           warn("stream messages without a log type (world, plan, commands, feedback, truth) are left out of a log output");
         return;
       }
-      log_->write(item.rec);
+      log_->write(item.rec.t_ns, item.rec.type, item.payload());
     } else if (item.env) {
       env_->write(*item.env);
     } else {
-      log_record_to_envelope(item.rec, sources_[static_cast<std::size_t>(item.input)]->source(), scratch_);
+      const LogRecord* r = &item.rec;
+      if (item.borrowed()) {  // the conversion wants a LogRecord: copy the bytes once
+        rec_.t_ns = item.rec.t_ns;
+        rec_.type = item.rec.type;
+        rec_.offset = item.rec.offset;
+        rec_.payload.assign(item.payload());
+        r = &rec_;
+      }
+      log_record_to_envelope(*r, sources_[static_cast<std::size_t>(item.input)]->source(), scratch_);
       scratch_.set_seq(item.seq);
       env_->write(scratch_);
     }
@@ -257,6 +274,7 @@ class OutputSink : public SegmentSink {
   std::unique_ptr<LogWriter> log_;
   std::unique_ptr<EnvelopeWriter> env_;
   Envelope scratch_;
+  LogRecord rec_;  // scratch for the conversion to an envelope
   std::string path_;
 };
 
@@ -366,7 +384,9 @@ CutResult run_cut(const CutRequest& req) {
   Progress progress("cut", total, "B");
   Item item;
   std::uint64_t n = 0;
-  while (merger.next(item)) {
+  // One input (the common case) is read directly: no merge, no virtual calls.
+  Input* const single = inputs.size() == 1 ? inputs[0].get() : nullptr;
+  while (single ? single->next(item) : merger.next(item)) {
     cutter.push(item);
     if (cutter.done()) break;
     if ((++n & 0xfff) == 0) {

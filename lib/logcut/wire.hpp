@@ -1,6 +1,7 @@
 #pragma once
 // Just enough of the protobuf wire format to classify vision packets without
 // parsing them: a cut of a 1 GB log must not build a message per record.
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -19,6 +20,27 @@ struct VisionScan {
 // detection = 1 and geometry = 2.
 // detection_fields = false looks at the top level only (geometry or not, faster).
 VisionScan scan_vision(std::string_view payload, bool detection_fields = true);
+
+// scan_vision(payload, false) reduced to `ok && has_geometry`, with the usual
+// packet (one detection field, tag 0x0A, filling the payload) answered inline:
+// the cutter asks this of every vision record to follow the latest geometry.
+inline bool vision_has_geometry(std::string_view payload) {
+  const auto* b = reinterpret_cast<const unsigned char*>(payload.data());
+  const std::size_t n = payload.size();
+  if (n >= 2 && b[0] == 0x0A) {
+    std::size_t len = 0;
+    // A length needs at most 5 varint bytes (payloads are < 2 GiB).
+    for (std::size_t i = 1; i < n && i <= 5; ++i) {
+      len |= static_cast<std::size_t>(b[i] & 0x7f) << (7 * (i - 1));
+      if (!(b[i] & 0x80)) {
+        if (len == n - i - 1) return false;  // exactly one detection field
+        break;
+      }
+    }
+  }
+  const VisionScan s = scan_vision(payload, false);
+  return s.ok && s.has_geometry;
+}
 
 struct RefereeScan {
   bool ok = false;  // well-formed, with a command or a stage

@@ -59,9 +59,9 @@ TEST(LogcutCutter, FromToAbsoluteAndEarlyStop) {
   Collect c;
   Cutter cut(o, c);
   std::size_t fed = 0;
+  Lender lender;
   for (auto& i : items) {
-    Item copy = i;
-    cut.push(copy);
+    cut.push(lender.lend(i));
     ++fed;
     if (cut.done()) break;
   }
@@ -240,10 +240,8 @@ TEST(LogcutCutter, LookBehindIsCapped) {
   o.lookbehind_cap_bytes = 20000;  // a few hundred records
   Collect c;
   Cutter cut(o, c);
-  for (auto& i : items) {
-    Item copy = i;
-    cut.push(copy);
-  }
+  Lender lender;
+  for (auto& i : items) cut.push(lender.lend(i));
   cut.finish();
   EXPECT_TRUE(cut.stats().lookbehind_truncated);
   ASSERT_EQ(c.segments.size(), 2u);
@@ -303,12 +301,18 @@ TEST(LogcutCutter, CutOfACutEqualsDirectCut) {
   expect_same(again.all(), direct.all());
 }
 
+// Lends its items like a reader (see Lender): a merge that holds a borrow past
+// the source's next call sees garbage.
 struct VectorSource : ItemSource {
   std::vector<Item> items;
   std::size_t pos = 0;
+  Lender lender;
   bool next(Item& out) override {
-    if (pos >= items.size()) return false;
-    out = items[pos++];
+    if (pos >= items.size()) {
+      lender.scribble();
+      return false;
+    }
+    lender.lend(items[pos++], out);
     return true;
   }
 };
@@ -324,7 +328,7 @@ TEST(LogcutMerge, TimeOrderStableTiesByInputOrder) {
   std::vector<std::uint32_t> cams;
   while (m.next(it)) {
     got.emplace_back(it.rec.t_ns, it.input);
-    cams.push_back(scan_vision(it.rec.payload).camera_id);
+    cams.push_back(scan_vision(it.payload()).camera_id);
   }
   std::vector<std::pair<std::int64_t, int>> want = {{5, 1}, {10, 0}, {20, 0}, {20, 0}, {20, 1}, {40, 0}, {50, 1}};
   EXPECT_EQ(got, want);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "logcut/names.hpp"
 #include "logcut/time_spec.hpp"
 #include "logcut/wire.hpp"
@@ -110,6 +111,36 @@ TEST(LogcutWire, ScansVisionPackets) {
   EXPECT_FALSE(scan_vision(p.substr(0, p.size() - 3)).ok);
   EXPECT_FALSE(scan_vision(std::string("\xff\xff\xff", 3)).ok);
   EXPECT_TRUE(scan_vision("").ok);
+}
+
+// The inline geometry test the cutter uses must answer exactly as the full scan,
+// also for the packets its fast path does not take and for damaged bytes.
+TEST(LogcutWire, GeometryTestAgreesWithTheScan) {
+  using namespace test;
+  auto full = [](std::string_view p) {
+    VisionScan s = scan_vision(p, false);
+    return s.ok && s.has_geometry;
+  };
+  const std::string det = vision_payload(kT0, 3, true);
+  const std::string geo = geometry_payload();
+  std::vector<std::string> cases = {det, geo, det + geo, geo + det, "", std::string("\x0a\x00", 2),
+                                    std::string("\x0a\x01", 2), std::string("\x0a\xff\xff\xff\xff\xff\x01", 7)};
+  for (std::size_t cut = 0; cut <= det.size(); ++cut) cases.push_back(det.substr(0, cut));
+  for (std::size_t cut = 0; cut <= geo.size(); cut += 7) cases.push_back((det + geo).substr(0, det.size() + cut));
+  sslkit::Rng rng(4);
+  for (int i = 0; i < 2000; ++i) {
+    std::string p = i % 2 ? det : det + geo;
+    p[rng.next() % p.size()] = static_cast<char>(rng.next());
+    cases.push_back(p);
+  }
+  int geometry = 0;
+  for (const auto& p : cases) {
+    EXPECT_EQ(vision_has_geometry(p), full(p)) << testing::PrintToString(p);
+    geometry += full(p);
+  }
+  EXPECT_GT(geometry, 100);  // both answers are well represented
+  EXPECT_TRUE(vision_has_geometry(geo));
+  EXPECT_FALSE(vision_has_geometry(det));
 }
 
 TEST(LogcutWire, ScansRefereeMessagesLikeTheParser) {

@@ -1,5 +1,6 @@
 #pragma once
 // Builders for synthetic log records (tests only).
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,36 @@ inline Item make_item(std::int64_t t, int type, std::string payload) {
   Item it;
   it.rec.t_ns = t;
   it.rec.type = type;
-  it.rec.payload = std::move(payload);
+  it.set_payload(payload);
   return it;
 }
+
+// Hands items out the way a log reader does: the payload is borrowed from one
+// buffer that is scribbled over once the consumer is done with it and reused for
+// the next item. A consumer that keeps a borrow instead of a copy sees garbage.
+class Lender {
+ public:
+  void lend(const Item& from, Item& out) {
+    scribble();
+    buf_.assign(from.payload());
+    out.rec.t_ns = from.rec.t_ns;
+    out.rec.type = from.rec.type;
+    out.rec.offset = from.rec.offset;
+    out.input = from.input;
+    out.seq = from.seq;
+    out.env = from.env;
+    out.borrow(buf_);
+  }
+  const Item& lend(const Item& from) {
+    lend(from, item_);
+    return item_;
+  }
+  void scribble() { std::fill(buf_.begin(), buf_.end(), '\xA5'); }
+
+ private:
+  std::string buf_;
+  Item item_;
+};
 
 struct Ref {
   int stage = Referee::NORMAL_FIRST_HALF;
@@ -109,7 +137,7 @@ struct Collect : SegmentSink {
   }
   void write(const Item& item) override {
     EXPECT_TRUE(open);
-    segments.back().push_back(item.rec);
+    segments.back().push_back(item.record());
   }
   void end_segment() override {
     EXPECT_TRUE(open);
@@ -122,13 +150,13 @@ struct Collect : SegmentSink {
   }
 };
 
-// Runs a cutter over items (copies them) and returns what it wrote.
+// Runs a cutter over items (lent as a reader lends them) and returns what it wrote.
 inline Collect run_cut(const std::vector<Item>& items, CutOptions opts) {
   Collect c;
   Cutter cut(std::move(opts), c);
+  Lender lender;
   for (const auto& i : items) {
-    Item copy = i;
-    cut.push(copy);
+    cut.push(lender.lend(i));
     if (cut.done()) break;
   }
   cut.finish();

@@ -34,7 +34,7 @@ class LogcutRun : public ::testing::Test {
 
   static void write_log(const std::string& p, const std::vector<Item>& items) {
     LogWriter w(p);
-    for (const auto& i : items) w.write(i.rec);
+    for (const auto& i : items) w.write(i.rec.t_ns, i.rec.type, i.payload());
     w.commit();
   }
   static std::string slurp(const std::string& p) {
@@ -118,7 +118,7 @@ TEST_F(LogcutRun, MergesSeveralFiles) {
   auto res = run_cut(request({path("vision.log"), path("ref.log")}, path("all.log")));
   EXPECT_EQ(res.damage, 0u);
   std::vector<LogRecord> want;
-  for (const auto& i : items) want.push_back(i.rec);
+  for (const auto& i : items) want.push_back(i.record());
   expect_same(read_all(path("all.log")), want);
 }
 
@@ -235,7 +235,7 @@ TEST_F(LogcutRun, TruncatedDataKeepsEverythingBefore) {
   EXPECT_GE(g.damage, 1u);
   auto got = read_all(path("outg.log"));
   EXPECT_GT(got.size(), items.size() / 3);
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].payload, items[i].rec.payload);
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].payload, items[i].payload());
 }
 
 TEST_F(LogcutRun, AbsurdSizeAndGarbageKeepBothSides) {
@@ -256,7 +256,7 @@ TEST_F(LogcutRun, AbsurdSizeAndGarbageKeepBothSides) {
   ASSERT_EQ(got.size(), items.size() - 1);
   for (std::size_t i = 0; i < got.size(); ++i) {
     std::size_t src = i < 100 ? i : i + 1;
-    EXPECT_EQ(got[i].payload, items[src].rec.payload) << i;
+    EXPECT_EQ(got[i].payload, items[src].payload()) << i;
   }
 }
 
