@@ -104,6 +104,12 @@ World::World(WorldConfig cfg) : cfg_(std::move(cfg)), t_(cfg_.start_time) {
     m.xw = f.half_length() + f.boundary_width_goal_line - s.radius;
     m.yw = f.half_width() + f.boundary_width - s.radius;
   }
+  for (int pattern = 0; pattern < 16; ++pattern)
+    for (int l = 0; l < 4; ++l) {
+      const MotionConsts& m = motion_[(pattern >> l) & 1];
+      const double v[kLimCount] = {m.vmax2, m.vmax, m.acc_dt, m.brake_dt, m.wmax, m.accw_dt, m.xw, m.yw};
+      for (int k = 0; k < kLimCount; ++k) lane_limits_[pattern][k][l] = v[k];
+    }
 }
 
 int World::add_robot(TeamColor team, std::uint32_t id, const Vec2& pos, double orientation) {
@@ -144,6 +150,7 @@ void World::set_present(int index, bool present) {
   sorted_.clear();
   for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
     if (robots_[i].present) sorted_.push_back(i);
+  update_armed(index);
   next_collision_check_ = 0;
 }
 
@@ -158,6 +165,7 @@ void World::teleport_robot(int index, const Vec2& pos, double orientation, const
   r.vel_angular = vel_angular;
   r.cmd = SimCommand::stop();
   r.cmd_time = t_;
+  update_armed(index);
   max_speed_ = std::max({max_speed_, r.spec->vel_max, vel.norm()});
   next_collision_check_ = 0;
 }
@@ -165,6 +173,17 @@ void World::teleport_robot(int index, const Vec2& pos, double orientation, const
 void World::set_command(int index, const SimCommand& cmd) {
   robots_[index].cmd = cmd;
   robots_[index].cmd_time = t_;
+  update_armed(index);
+}
+
+void World::update_armed(int index) {
+  const SimRobot& r = robots_[index];
+  // The same test as try_kicks(): kick_speed <= 0 is off (NaN counts as on).
+  const std::uint64_t bit = std::uint64_t{1} << index;
+  if (r.present && !(r.cmd.kick_speed <= 0))
+    armed_ |= bit;
+  else
+    armed_ &= ~bit;
 }
 
 void World::teleport_ball(const Vec3& pos, const Vec3& vel, bool rolling) {
@@ -227,27 +246,27 @@ void World::step_robots(double dt) {
   // time in AVX2 lanes when the CPU has them (step_robots_avx2), else one by one
   // (step_robot). Both do the same IEEE operations in the same order (no FMA), so
   // the results are identical bit for bit (tests/sim compares the two paths).
-  int active[2 * kMaxRobotsPerTeam];
+  SimRobot* active[2 * kMaxRobotsPerTeam + 3];
   int n = 0;
   for (int i : sorted_) {
-    const SimRobot& r = robots_[i];
+    SimRobot& r = robots_[i];
     // Most robots turn or move: test those first and stop at the first non-zero.
     if (r.vel_angular == 0 && r.vel.x() == 0 && r.vel.y() == 0 && r.cmd.vel_angular == 0 &&
         r.cmd.vel.x() == 0 && r.cmd.vel.y() == 0)
       continue;
-    active[n++] = i;
+    active[n++] = &r;
   }
 #if SSLKIT_SIM_AVX2
   if (use_avx2_) {
-    SimRobot* group[4];
-    for (int k = 0; k < n; k += 4) {
-      for (int l = 0; l < 4; ++l) group[l] = k + l < n ? &robots_[active[k + l]] : &pad_[l - 1];
-      step_robots_avx2(group, dt);
-    }
+    // Robots at rest fill the last group of four (their results are at rest again).
+    active[n] = &pad_[0];
+    active[n + 1] = &pad_[1];
+    active[n + 2] = &pad_[2];
+    for (int k = 0; k < n; k += 4) step_robots_avx2(active + k, dt);
     return;
   }
 #endif
-  for (int k = 0; k < n; ++k) step_robot(robots_[active[k]], dt);
+  for (int k = 0; k < n; ++k) step_robot(*active[k], dt);
 }
 
 void World::step_robot(SimRobot& r, double dt) {
@@ -334,10 +353,6 @@ SSLKIT_AVX2 inline V4 sel(V4 m, V4 y, V4 x) { return _mm256_blendv_pd(x, y, m); 
 SSLKIT_AVX2 inline V4 clamp4(V4 v, V4 lo, V4 hi) {
   return sel(_mm256_cmp_pd(v, lo, _CMP_LT_OQ), lo, sel(_mm256_cmp_pd(hi, v, _CMP_LT_OQ), hi, v));
 }
-// Per-lane team constant: y in the yellow lanes, b elsewhere.
-SSLKIT_AVX2 inline V4 team_lanes(V4 yellow, double b, double y) {
-  return _mm256_blendv_pd(_mm256_set1_pd(b), _mm256_set1_pd(y), yellow);
-}
 SSLKIT_AVX2 inline V4 abs4(V4 v) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v); }
 SSLKIT_AVX2 inline V4 neg4(V4 v) { return _mm256_xor_pd(_mm256_set1_pd(-0.0), v); }
 
@@ -362,12 +377,10 @@ SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
   load_xy(g, kOffPos, px0, py0);
   static_assert(offsetof(SimCommand, kick_speed) == offsetof(SimCommand, vel_angular) + sizeof(double));
   load_xy(g, kOffCmdW, wt, unused);
-  // Per-lane limits: the yellow team's where the robot is yellow.
-  const V4 yellow = _mm256_castsi256_pd(_mm256_set_epi64x(
-      -std::int64_t{g[3]->team == TeamColor::kYellow}, -std::int64_t{g[2]->team == TeamColor::kYellow},
-      -std::int64_t{g[1]->team == TeamColor::kYellow}, -std::int64_t{g[0]->team == TeamColor::kYellow}));
-  const MotionConsts& mb = motion_[0];
-  const MotionConsts& my = motion_[1];
+  // Per-lane limits: the yellow team's where the robot is yellow (table by team pattern).
+  const int pattern = int{g[0]->team == TeamColor::kYellow} | int{g[1]->team == TeamColor::kYellow} << 1 |
+                      int{g[2]->team == TeamColor::kYellow} << 2 | int{g[3]->team == TeamColor::kYellow} << 3;
+  const auto& lim4 = lane_limits_[pattern];
   if (cfg_.command_timeout > 0) [[unlikely]] {
     V4 age = _mm256_sub_pd(_mm256_set1_pd(t_), _mm256_set_pd(g[3]->cmd_time, g[2]->cmd_time, g[1]->cmd_time, g[0]->cmd_time));
     V4 stale = _mm256_cmp_pd(age, _mm256_set1_pd(cfg_.command_timeout), _CMP_GT_OQ);
@@ -386,10 +399,10 @@ SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
     ty = sel(local, gy, ty);
   }
   V4 t2 = _mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty));
-  const V4 vmax2 = team_lanes(yellow, mb.vmax2, my.vmax2);
+  const V4 vmax2 = _mm256_loadu_pd(lim4[kLimVmax2]);
   V4 over = _mm256_cmp_pd(t2, vmax2, _CMP_GT_OQ);
   if (_mm256_movemask_pd(over)) [[unlikely]] {
-    V4 f = _mm256_div_pd(team_lanes(yellow, mb.vmax, my.vmax), _mm256_sqrt_pd(t2));
+    V4 f = _mm256_div_pd(_mm256_loadu_pd(lim4[kLimVmax]), _mm256_sqrt_pd(t2));
     tx = sel(over, _mm256_mul_pd(tx, f), tx);
     ty = sel(over, _mm256_mul_pd(ty, f), ty);
     t2 = sel(over, vmax2, t2);
@@ -397,7 +410,7 @@ SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
   {
     V4 change = _mm256_or_pd(_mm256_cmp_pd(tx, vx, _CMP_NEQ_UQ), _mm256_cmp_pd(ty, vy, _CMP_NEQ_UQ));
     V4 v2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
-    V4 lim = sel(_mm256_cmp_pd(t2, v2, _CMP_GE_OQ), team_lanes(yellow, mb.acc_dt, my.acc_dt), team_lanes(yellow, mb.brake_dt, my.brake_dt));
+    V4 lim = sel(_mm256_cmp_pd(t2, v2, _CMP_GE_OQ), _mm256_loadu_pd(lim4[kLimAcc]), _mm256_loadu_pd(lim4[kLimBrake]));
     V4 dx = _mm256_sub_pd(tx, vx), dy = _mm256_sub_pd(ty, vy);
     V4 n2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
     V4 reach = _mm256_cmp_pd(n2, _mm256_mul_pd(lim, lim), _CMP_LE_OQ);
@@ -409,7 +422,7 @@ SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
     vy = sel(change, ny, vy);
   }
   {
-    V4 wmax = team_lanes(yellow, mb.wmax, my.wmax), accw = team_lanes(yellow, mb.accw_dt, my.accw_dt);
+    V4 wmax = _mm256_loadu_pd(lim4[kLimWmax]), accw = _mm256_loadu_pd(lim4[kLimAccw]);
     wt = clamp4(wt, neg4(wmax), wmax);
     V4 dw = clamp4(_mm256_sub_pd(wt, w), neg4(accw), accw);
     w = sel(_mm256_cmp_pd(wt, w, _CMP_NEQ_UQ), _mm256_add_pd(w, dw), w);
@@ -417,8 +430,8 @@ SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
   V4 moving = _mm256_or_pd(_mm256_cmp_pd(vx, zero, _CMP_NEQ_UQ), _mm256_cmp_pd(vy, zero, _CMP_NEQ_UQ));
   V4 px = sel(moving, _mm256_add_pd(px0, _mm256_mul_pd(vx, vdt)), px0);
   V4 py = sel(moving, _mm256_add_pd(py0, _mm256_mul_pd(vy, vdt)), py0);
-  V4 wall = _mm256_and_pd(moving, _mm256_or_pd(_mm256_cmp_pd(abs4(px), team_lanes(yellow, mb.xw, my.xw), _CMP_GT_OQ),
-                                               _mm256_cmp_pd(abs4(py), team_lanes(yellow, mb.yw, my.yw), _CMP_GT_OQ)));
+  V4 wall = _mm256_and_pd(moving, _mm256_or_pd(_mm256_cmp_pd(abs4(px), _mm256_loadu_pd(lim4[kLimXw]), _CMP_GT_OQ),
+                                               _mm256_cmp_pd(abs4(py), _mm256_loadu_pd(lim4[kLimYw]), _CMP_GT_OQ)));
   // Heading: rotate_robot()'s small-angle rotation in the turning lanes.
   V4 turning = _mm256_cmp_pd(w, zero, _CMP_NEQ_UQ);
   V4 delta = _mm256_mul_pd(w, vdt);
@@ -613,6 +626,7 @@ void World::step_ball(double /*dt*/) {
 }
 
 void World::try_kicks() {
+  if (armed_ == 0) return;  // no present robot has its kicker on
   const double br = field().ball_radius;
   for (int i : sorted_) {
     SimRobot& r = robots_[i];

@@ -202,6 +202,7 @@ class World {
   void step_robots(double dt);
   void step_robot(SimRobot& r, double dt);
   void step_robots_avx2(SimRobot* const group[4], double dt);
+  void update_armed(int index);
   void collide_robots();
   bool resolve_pair(int a, int b, bool report);
   static inline void rotate_robot(SimRobot& r, double delta);
@@ -224,8 +225,12 @@ class World {
     double xw, yw;           // [m] largest |x|, |y| of a robot centre (field walls)
   };
 
+  // The same for four AVX2 lanes: [team pattern (bit l: lane l yellow)][constant][lane].
+  enum LaneLimit { kLimVmax2, kLimVmax, kLimAcc, kLimBrake, kLimWmax, kLimAccw, kLimXw, kLimYw, kLimCount };
+
   WorldConfig cfg_;
   std::array<MotionConsts, 2> motion_{};
+  double lane_limits_[16][kLimCount][4] = {};
   double t_ = 0;
   std::uint64_t steps_ = 0;
   std::vector<SimRobot> robots_;
@@ -244,6 +249,7 @@ class World {
   double max_speed_ = 3.0;  // [m/s] bound on every robot's speed
   std::uint64_t next_collision_check_ = 0;  // step index of the next robot-robot check
   bool use_avx2_ = false;  // cfg_.vector_robots and the CPU has AVX2
+  std::uint64_t armed_ = 0;  // bit i: robot i is present with its kicker on (try_kicks)
   SimRobot pad_[3];        // robots at rest that fill the last group of four (stay at rest)
 };
 
