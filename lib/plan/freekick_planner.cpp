@@ -28,7 +28,8 @@ Decision FreeKickPlanner::decide_within(const FkState& s0, int goalie, const std
   // The clock starts now: the routines' preparation below counts against the budget.
   const std::int64_t start = monotonic_ns();
   const double budget = std::max(0.0, seconds);
-  return run(s0, goalie, only, start + static_cast<std::int64_t>(budget * 1e9));
+  const double search = budget - std::clamp(opt_.stop_reserve, 0.0, 0.1 * budget);
+  return run(s0, goalie, only, start + static_cast<std::int64_t>(search * 1e9));
 }
 
 Decision FreeKickPlanner::run(const FkState& s0, int goalie, const std::vector<int>* only, std::int64_t deadline_ns) {
