@@ -115,7 +115,10 @@ BENCHMARK(BM_RefineFrame)->Unit(benchmark::kMillisecond)->Iterations(1000);
 // Arg microseconds counted from the call (the routines' preparation included). Per call: wall
 // time until the decision is back, overshoot past the budget, and whether the decision is a
 // legal command (FreeKickPlanner::check_decision) and the same routine + first action as the
-// unlimited choice. Median / p99 / max over all calls of all repetitions of the run.
+// unlimited choice. Median / p99 / max over all calls of one run. Counters: wall_* (call to
+// return), over_p99 (wall p99 - budget), cpu_p99 (thread CPU), stop_* (search noticing the
+// deadline -> decision back), detect_p99 (noticing - (call start + budget): negative = early,
+// thanks to the stop reserve), valid_fraction, same_as_full, defaulted, nodes (mean).
 void BM_Anytime(benchmark::State& st) {
   OpponentConfig opp;
   PlannerOptions o;
