@@ -246,7 +246,7 @@ void World::step_robots(double dt) {
   // time in AVX2 lanes when the CPU has them (step_robots_avx2), else one by one
   // (step_robot). Both do the same IEEE operations in the same order (no FMA), so
   // the results are identical bit for bit (tests/sim compares the two paths).
-  SimRobot* active[2 * kMaxRobotsPerTeam + 3];
+  SimRobot* active[2 * kMaxRobotsPerTeam + 4];
   int n = 0;
   for (int i : sorted_) {
     SimRobot& r = robots_[i];
@@ -258,11 +258,13 @@ void World::step_robots(double dt) {
   }
 #if SSLKIT_SIM_AVX2
   if (use_avx2_) {
-    // Robots at rest fill the last group of four (their results are at rest again).
-    active[n] = &pad_[0];
-    active[n + 1] = &pad_[1];
-    active[n + 2] = &pad_[2];
-    for (int k = 0; k < n; k += 4) step_robots_avx2(active + k, dt);
+    // Robots at rest fill the last group of four (their results are at rest again);
+    // nullptr ends the list of groups.
+    int end = n;
+    while (end % 4) end++;
+    for (int k = n; k < end; ++k) active[k] = &pad_[k - n];
+    active[end] = nullptr;
+    step_robots_avx2(active, dt);
     return;
   }
 #endif
@@ -353,6 +355,11 @@ SSLKIT_AVX2 inline V4 sel(V4 m, V4 y, V4 x) { return _mm256_blendv_pd(x, y, m); 
 SSLKIT_AVX2 inline V4 clamp4(V4 v, V4 lo, V4 hi) {
   return sel(_mm256_cmp_pd(v, lo, _CMP_LT_OQ), lo, sel(_mm256_cmp_pd(hi, v, _CMP_LT_OQ), hi, v));
 }
+// Bit l set: robot l of the group is yellow (index of World::lane_limits_).
+inline int team_pattern(SimRobot* const g[4]) {
+  return int{g[0]->team == TeamColor::kYellow} | int{g[1]->team == TeamColor::kYellow} << 1 |
+         int{g[2]->team == TeamColor::kYellow} << 2 | int{g[3]->team == TeamColor::kYellow} << 3;
+}
 SSLKIT_AVX2 inline V4 abs4(V4 v) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v); }
 SSLKIT_AVX2 inline V4 neg4(V4 v) { return _mm256_xor_pd(_mm256_set1_pd(-0.0), v); }
 
@@ -365,115 +372,138 @@ constexpr std::size_t kOffCmdW = offsetof(SimRobot, cmd) + offsetof(SimCommand, 
 
 }  // namespace
 
-SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const g[4], double dt) {
-  // step_robot() for four robots: each operation is the same lane by lane, each branch
-  // a per-lane select; the rare cases (walls, large turns) are finished in scalar code.
+SSLKIT_AVX2 void World::step_robots_avx2(SimRobot* const list[], double dt) {
+  // step_robot() for groups of four robots (list: the groups, then nullptr): each
+  // operation is the same lane by lane, each branch a per-lane select; the rare cases
+  // (walls, large turns) are finished in scalar code. Three passes over the groups so
+  // that the sqrt + divide of all groups run back to back instead of each group
+  // waiting for its own.
+  constexpr int kMaxGroups = (2 * kMaxRobotsPerTeam + 3) / 4;
+  struct Pending {
+    V4 vx, vy, tx, ty, dx, dy, change, reach, lim, n2, wt;
+  };
+  Pending st[kMaxGroups];
+  V4 fs[kMaxGroups];
+  int groups = 0;
   const V4 zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vdt = _mm256_set1_pd(dt);
-  V4 vx, vy, o0, w, tx, ty, co, si, px0, py0, wt, unused;
-  load_xy(g, kOffVel, vx, vy);
-  load_xy(g, kOffOrient, o0, w);
-  load_xy(g, kOffCmdVel, tx, ty);
-  load_xy(g, kOffCos, co, si);
-  load_xy(g, kOffPos, px0, py0);
-  static_assert(offsetof(SimCommand, kick_speed) == offsetof(SimCommand, vel_angular) + sizeof(double));
-  load_xy(g, kOffCmdW, wt, unused);
-  // Per-lane limits: the yellow team's where the robot is yellow (table by team pattern).
-  const int pattern = int{g[0]->team == TeamColor::kYellow} | int{g[1]->team == TeamColor::kYellow} << 1 |
-                      int{g[2]->team == TeamColor::kYellow} << 2 | int{g[3]->team == TeamColor::kYellow} << 3;
-  const auto& lim4 = lane_limits_[pattern];
-  if (cfg_.command_timeout > 0) [[unlikely]] {
-    V4 age = _mm256_sub_pd(_mm256_set1_pd(t_), _mm256_set_pd(g[3]->cmd_time, g[2]->cmd_time, g[1]->cmd_time, g[0]->cmd_time));
-    V4 stale = _mm256_cmp_pd(age, _mm256_set1_pd(cfg_.command_timeout), _CMP_GT_OQ);
-    tx = _mm256_andnot_pd(stale, tx);
-    ty = _mm256_andnot_pd(stale, ty);
-    wt = _mm256_andnot_pd(stale, wt);
-  }
-  constexpr auto kLocal = SimCommand::Frame::kLocal;
-  if (g[0]->cmd.frame == kLocal || g[1]->cmd.frame == kLocal || g[2]->cmd.frame == kLocal || g[3]->cmd.frame == kLocal) {
-    V4 local = _mm256_castsi256_pd(_mm256_set_epi64x(
-        -std::int64_t{g[3]->cmd.frame == kLocal}, -std::int64_t{g[2]->cmd.frame == kLocal},
-        -std::int64_t{g[1]->cmd.frame == kLocal}, -std::int64_t{g[0]->cmd.frame == kLocal}));
-    V4 gx = _mm256_sub_pd(_mm256_mul_pd(tx, co), _mm256_mul_pd(ty, si));
-    V4 gy = _mm256_add_pd(_mm256_mul_pd(tx, si), _mm256_mul_pd(ty, co));
-    tx = sel(local, gx, tx);
-    ty = sel(local, gy, ty);
-  }
-  V4 t2 = _mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty));
-  const V4 vmax2 = _mm256_loadu_pd(lim4[kLimVmax2]);
-  V4 over = _mm256_cmp_pd(t2, vmax2, _CMP_GT_OQ);
-  if (_mm256_movemask_pd(over)) [[unlikely]] {
-    V4 f = _mm256_div_pd(_mm256_loadu_pd(lim4[kLimVmax]), _mm256_sqrt_pd(t2));
-    tx = sel(over, _mm256_mul_pd(tx, f), tx);
-    ty = sel(over, _mm256_mul_pd(ty, f), ty);
-    t2 = sel(over, vmax2, t2);
-  }
-  {
-    V4 change = _mm256_or_pd(_mm256_cmp_pd(tx, vx, _CMP_NEQ_UQ), _mm256_cmp_pd(ty, vy, _CMP_NEQ_UQ));
-    V4 v2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
-    V4 lim = sel(_mm256_cmp_pd(t2, v2, _CMP_GE_OQ), _mm256_loadu_pd(lim4[kLimAcc]), _mm256_loadu_pd(lim4[kLimBrake]));
-    V4 dx = _mm256_sub_pd(tx, vx), dy = _mm256_sub_pd(ty, vy);
-    V4 n2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
-    V4 reach = _mm256_cmp_pd(n2, _mm256_mul_pd(lim, lim), _CMP_LE_OQ);
-    // Lanes that reach the target discard f (they divide by 1, not by sqrt(0)).
-    V4 f = _mm256_div_pd(lim, _mm256_sqrt_pd(sel(reach, one, n2)));
-    V4 nx = sel(reach, tx, _mm256_add_pd(vx, _mm256_mul_pd(dx, f)));
-    V4 ny = sel(reach, ty, _mm256_add_pd(vy, _mm256_mul_pd(dy, f)));
-    vx = sel(change, nx, vx);
-    vy = sel(change, ny, vy);
-  }
-  {
-    V4 wmax = _mm256_loadu_pd(lim4[kLimWmax]), accw = _mm256_loadu_pd(lim4[kLimAccw]);
-    wt = clamp4(wt, neg4(wmax), wmax);
-    V4 dw = clamp4(_mm256_sub_pd(wt, w), neg4(accw), accw);
-    w = sel(_mm256_cmp_pd(wt, w, _CMP_NEQ_UQ), _mm256_add_pd(w, dw), w);
-  }
-  V4 moving = _mm256_or_pd(_mm256_cmp_pd(vx, zero, _CMP_NEQ_UQ), _mm256_cmp_pd(vy, zero, _CMP_NEQ_UQ));
-  V4 px = sel(moving, _mm256_add_pd(px0, _mm256_mul_pd(vx, vdt)), px0);
-  V4 py = sel(moving, _mm256_add_pd(py0, _mm256_mul_pd(vy, vdt)), py0);
-  V4 wall = _mm256_and_pd(moving, _mm256_or_pd(_mm256_cmp_pd(abs4(px), _mm256_loadu_pd(lim4[kLimXw]), _CMP_GT_OQ),
-                                               _mm256_cmp_pd(abs4(py), _mm256_loadu_pd(lim4[kLimYw]), _CMP_GT_OQ)));
-  // Heading: rotate_robot()'s small-angle rotation in the turning lanes.
-  V4 turning = _mm256_cmp_pd(w, zero, _CMP_NEQ_UQ);
-  V4 delta = _mm256_mul_pd(w, vdt);
-  const V4 pi = _mm256_set1_pd(kPi), two_pi = _mm256_set1_pd(2 * kPi);
-  V4 o = _mm256_add_pd(o0, delta);
-  o = sel(_mm256_cmp_pd(o, pi, _CMP_GT_OQ), _mm256_sub_pd(o, two_pi), o);
-  o = sel(_mm256_cmp_pd(o, neg4(pi), _CMP_LE_OQ), _mm256_add_pd(o, two_pi), o);
-  V4 d2 = _mm256_mul_pd(delta, delta);
-  V4 cd = _mm256_add_pd(_mm256_sub_pd(one, _mm256_mul_pd(_mm256_set1_pd(0.5), d2)),
-                        _mm256_mul_pd(_mm256_mul_pd(d2, d2), _mm256_set1_pd(1.0 / 24)));
-  V4 sd = _mm256_mul_pd(delta, _mm256_sub_pd(one, _mm256_mul_pd(d2, _mm256_set1_pd(1.0 / 6))));
-  V4 c = _mm256_sub_pd(_mm256_mul_pd(co, cd), _mm256_mul_pd(si, sd));
-  V4 s = _mm256_add_pd(_mm256_mul_pd(si, cd), _mm256_mul_pd(co, sd));
-  V4 nk = _mm256_sub_pd(_mm256_set1_pd(1.5),
-                        _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(_mm256_mul_pd(c, c), _mm256_mul_pd(s, s))));
-  co = sel(turning, _mm256_mul_pd(c, nk), co);
-  si = sel(turning, _mm256_mul_pd(s, nk), si);
-  o = sel(turning, o, o0);
-  V4 big = _mm256_and_pd(turning, _mm256_cmp_pd(abs4(delta), _mm256_set1_pd(0.05), _CMP_GT_OQ));
-  store_xy(g, kOffVel, vx, vy);
-  store_xy(g, kOffPos, px, py);
-  store_xy(g, kOffOrient, o, w);
-  store_xy(g, kOffCos, co, si);
-  const int wall_m = _mm256_movemask_pd(wall), big_m = _mm256_movemask_pd(big);
-  if ((wall_m | big_m) == 0) [[likely]]
-    return;
-  for (int l = 0; l < 4; ++l) {
-    SimRobot& r = *g[l];
-    if (wall_m & (1 << l)) {
-      const MotionConsts& m = motion_[static_cast<int>(r.team)];
-      if (std::abs(r.pos.x()) > m.xw) {
-        r.pos.x() = std::copysign(m.xw, r.pos.x());
-        r.vel.x() = 0;
-      }
-      if (std::abs(r.pos.y()) > m.yw) {
-        r.pos.y() = std::copysign(m.yw, r.pos.y());
-        r.vel.y() = 0;
-      }
+  for (; list[4 * groups] != nullptr; ++groups) {
+    SimRobot* const* g = list + 4 * groups;
+    V4 vx, vy, tx, ty, co, si, wt, unused;
+    load_xy(g, kOffVel, vx, vy);
+    load_xy(g, kOffCmdVel, tx, ty);
+    load_xy(g, kOffCos, co, si);
+    static_assert(offsetof(SimCommand, kick_speed) == offsetof(SimCommand, vel_angular) + sizeof(double));
+    load_xy(g, kOffCmdW, wt, unused);
+    const auto& lim4 = lane_limits_[team_pattern(g)];
+    if (cfg_.command_timeout > 0) [[unlikely]] {
+      V4 age = _mm256_sub_pd(_mm256_set1_pd(t_), _mm256_set_pd(g[3]->cmd_time, g[2]->cmd_time, g[1]->cmd_time, g[0]->cmd_time));
+      V4 stale = _mm256_cmp_pd(age, _mm256_set1_pd(cfg_.command_timeout), _CMP_GT_OQ);
+      tx = _mm256_andnot_pd(stale, tx);
+      ty = _mm256_andnot_pd(stale, ty);
+      wt = _mm256_andnot_pd(stale, wt);
     }
-    if (big_m & (1 << l)) {
-      r.cos_o = std::cos(r.orientation);
-      r.sin_o = std::sin(r.orientation);
+    constexpr auto kLocal = SimCommand::Frame::kLocal;
+    if (g[0]->cmd.frame == kLocal || g[1]->cmd.frame == kLocal || g[2]->cmd.frame == kLocal || g[3]->cmd.frame == kLocal) {
+      V4 local = _mm256_castsi256_pd(_mm256_set_epi64x(
+          -std::int64_t{g[3]->cmd.frame == kLocal}, -std::int64_t{g[2]->cmd.frame == kLocal},
+          -std::int64_t{g[1]->cmd.frame == kLocal}, -std::int64_t{g[0]->cmd.frame == kLocal}));
+      V4 gx = _mm256_sub_pd(_mm256_mul_pd(tx, co), _mm256_mul_pd(ty, si));
+      V4 gy = _mm256_add_pd(_mm256_mul_pd(tx, si), _mm256_mul_pd(ty, co));
+      tx = sel(local, gx, tx);
+      ty = sel(local, gy, ty);
+    }
+    V4 t2 = _mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty));
+    const V4 vmax2 = _mm256_loadu_pd(lim4[kLimVmax2]);
+    V4 over = _mm256_cmp_pd(t2, vmax2, _CMP_GT_OQ);
+    if (_mm256_movemask_pd(over)) [[unlikely]] {
+      V4 f = _mm256_div_pd(_mm256_loadu_pd(lim4[kLimVmax]), _mm256_sqrt_pd(t2));
+      tx = sel(over, _mm256_mul_pd(tx, f), tx);
+      ty = sel(over, _mm256_mul_pd(ty, f), ty);
+      t2 = sel(over, vmax2, t2);
+    }
+    Pending& p = st[groups];
+    p.vx = vx;
+    p.vy = vy;
+    p.tx = tx;
+    p.ty = ty;
+    p.wt = wt;
+    p.change = _mm256_or_pd(_mm256_cmp_pd(tx, vx, _CMP_NEQ_UQ), _mm256_cmp_pd(ty, vy, _CMP_NEQ_UQ));
+    V4 v2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
+    p.lim = sel(_mm256_cmp_pd(t2, v2, _CMP_GE_OQ), _mm256_loadu_pd(lim4[kLimAcc]), _mm256_loadu_pd(lim4[kLimBrake]));
+    p.dx = _mm256_sub_pd(tx, vx);
+    p.dy = _mm256_sub_pd(ty, vy);
+    V4 n2 = _mm256_add_pd(_mm256_mul_pd(p.dx, p.dx), _mm256_mul_pd(p.dy, p.dy));
+    p.reach = _mm256_cmp_pd(n2, _mm256_mul_pd(p.lim, p.lim), _CMP_LE_OQ);
+    // Lanes that reach the target discard f (they divide by 1, not by sqrt(0)).
+    p.n2 = sel(p.reach, one, n2);
+  }
+  for (int k = 0; k < groups; ++k) fs[k] = _mm256_div_pd(st[k].lim, _mm256_sqrt_pd(st[k].n2));
+  for (int k = 0; k < groups; ++k) {
+    SimRobot* const* g = list + 4 * k;
+    const Pending& p = st[k];
+    const auto& lim4 = lane_limits_[team_pattern(g)];
+    V4 o0, w, co, si, px0, py0;
+    load_xy(g, kOffOrient, o0, w);
+    load_xy(g, kOffCos, co, si);
+    load_xy(g, kOffPos, px0, py0);
+    const V4 f = fs[k];
+    V4 vx = sel(p.change, sel(p.reach, p.tx, _mm256_add_pd(p.vx, _mm256_mul_pd(p.dx, f))), p.vx);
+    V4 vy = sel(p.change, sel(p.reach, p.ty, _mm256_add_pd(p.vy, _mm256_mul_pd(p.dy, f))), p.vy);
+    V4 wt = p.wt;
+    {
+      V4 wmax = _mm256_loadu_pd(lim4[kLimWmax]), accw = _mm256_loadu_pd(lim4[kLimAccw]);
+      wt = clamp4(wt, neg4(wmax), wmax);
+      V4 dw = clamp4(_mm256_sub_pd(wt, w), neg4(accw), accw);
+      w = sel(_mm256_cmp_pd(wt, w, _CMP_NEQ_UQ), _mm256_add_pd(w, dw), w);
+    }
+    V4 moving = _mm256_or_pd(_mm256_cmp_pd(vx, zero, _CMP_NEQ_UQ), _mm256_cmp_pd(vy, zero, _CMP_NEQ_UQ));
+    V4 px = sel(moving, _mm256_add_pd(px0, _mm256_mul_pd(vx, vdt)), px0);
+    V4 py = sel(moving, _mm256_add_pd(py0, _mm256_mul_pd(vy, vdt)), py0);
+    V4 wall = _mm256_and_pd(moving, _mm256_or_pd(_mm256_cmp_pd(abs4(px), _mm256_loadu_pd(lim4[kLimXw]), _CMP_GT_OQ),
+                                                 _mm256_cmp_pd(abs4(py), _mm256_loadu_pd(lim4[kLimYw]), _CMP_GT_OQ)));
+    // Heading: rotate_robot()'s small-angle rotation in the turning lanes.
+    V4 turning = _mm256_cmp_pd(w, zero, _CMP_NEQ_UQ);
+    V4 delta = _mm256_mul_pd(w, vdt);
+    const V4 pi = _mm256_set1_pd(kPi), two_pi = _mm256_set1_pd(2 * kPi);
+    V4 o = _mm256_add_pd(o0, delta);
+    o = sel(_mm256_cmp_pd(o, pi, _CMP_GT_OQ), _mm256_sub_pd(o, two_pi), o);
+    o = sel(_mm256_cmp_pd(o, neg4(pi), _CMP_LE_OQ), _mm256_add_pd(o, two_pi), o);
+    V4 d2 = _mm256_mul_pd(delta, delta);
+    V4 cd = _mm256_add_pd(_mm256_sub_pd(one, _mm256_mul_pd(_mm256_set1_pd(0.5), d2)),
+                          _mm256_mul_pd(_mm256_mul_pd(d2, d2), _mm256_set1_pd(1.0 / 24)));
+    V4 sd = _mm256_mul_pd(delta, _mm256_sub_pd(one, _mm256_mul_pd(d2, _mm256_set1_pd(1.0 / 6))));
+    V4 c = _mm256_sub_pd(_mm256_mul_pd(co, cd), _mm256_mul_pd(si, sd));
+    V4 s = _mm256_add_pd(_mm256_mul_pd(si, cd), _mm256_mul_pd(co, sd));
+    V4 nk = _mm256_sub_pd(_mm256_set1_pd(1.5),
+                          _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(_mm256_mul_pd(c, c), _mm256_mul_pd(s, s))));
+    co = sel(turning, _mm256_mul_pd(c, nk), co);
+    si = sel(turning, _mm256_mul_pd(s, nk), si);
+    o = sel(turning, o, o0);
+    V4 big = _mm256_and_pd(turning, _mm256_cmp_pd(abs4(delta), _mm256_set1_pd(0.05), _CMP_GT_OQ));
+    store_xy(g, kOffVel, vx, vy);
+    store_xy(g, kOffPos, px, py);
+    store_xy(g, kOffOrient, o, w);
+    store_xy(g, kOffCos, co, si);
+    const int wall_m = _mm256_movemask_pd(wall), big_m = _mm256_movemask_pd(big);
+    if ((wall_m | big_m) == 0) [[likely]]
+      continue;
+    for (int l = 0; l < 4; ++l) {
+      SimRobot& r = *g[l];
+      if (wall_m & (1 << l)) {
+        const MotionConsts& m = motion_[static_cast<int>(r.team)];
+        if (std::abs(r.pos.x()) > m.xw) {
+          r.pos.x() = std::copysign(m.xw, r.pos.x());
+          r.vel.x() = 0;
+        }
+        if (std::abs(r.pos.y()) > m.yw) {
+          r.pos.y() = std::copysign(m.yw, r.pos.y());
+          r.vel.y() = 0;
+        }
+      }
+      if (big_m & (1 << l)) {
+        r.cos_o = std::cos(r.orientation);
+        r.sin_o = std::sin(r.orientation);
+      }
     }
   }
 }
