@@ -26,13 +26,22 @@ std::optional<std::int64_t> Cutter::seek_time(std::int64_t log_start_ns) const {
   return t;
 }
 
-bool Cutter::flag_now(std::int64_t t) const {
+inline bool Cutter::flag_now(std::int64_t t) const {
   if (t < from_ns_ || t > to_ns_) return false;
   if (!o_.stages.empty() &&
       (!ref_.valid() || std::find(o_.stages.begin(), o_.stages.end(), ref_.stage()) == o_.stages.end()))
     return false;
   if (!o_.team.empty() && ref_.colour_of(o_.team) == Colour::kNone) return false;
   return true;
+}
+
+// Most items of a cut are neither written nor end a segment: they only update the
+// latest geometry. That case stays inline (a raw cut pushes ~1.5 M items per GB).
+inline void Cutter::decide(const Item& item, bool active) {
+  if (active || in_segment_) return decide_full(item, active);
+  const int type = item.rec.type;
+  if ((type == kVisionType || type == kLegacyType) && vision_has_geometry(item.payload()))
+    store_geometry(geom_[type == kVisionType ? 1 : 0], item);
 }
 
 bool Cutter::covered(std::int64_t t) const {
@@ -174,7 +183,7 @@ void Cutter::emit(const Item& item) {
   ++stats_.items_out;
 }
 
-void Cutter::decide(const Item& item, bool active) {
+void Cutter::decide_full(const Item& item, bool active) {
   GeometrySlot* slot = geometry_slot(item);
   if (active) {
     if (!in_segment_) {
@@ -200,10 +209,12 @@ void Cutter::decide(const Item& item, bool active) {
     in_segment_ = false;
     sink_.end_segment();
   }
-  if (slot) {
-    slot->seq = ++geom_seq_;
-    slot->item = item;  // a copy (reuses the slot's storage)
-  }
+  if (slot) store_geometry(*slot, item);
+}
+
+void Cutter::store_geometry(GeometrySlot& slot, const Item& item) {
+  slot.seq = ++geom_seq_;
+  slot.item = item;  // a copy (reuses the slot's storage)
 }
 
 }  // namespace sslkit::logcut

@@ -106,7 +106,9 @@ class Cutter {
   bool flag_now(std::int64_t t) const;
   bool covered(std::int64_t t) const;
   void on_command(std::int64_t t, int command);
-  void decide(const Item& item, bool active);
+  void decide(const Item& item, bool active);       // inline: the common case
+  void decide_full(const Item& item, bool active);  // everything else
+  void store_geometry(GeometrySlot& slot, const Item& item);
   void emit(const Item& item);
   void evict_front();
   static std::size_t footprint(const Buffered& b);
