@@ -8,10 +8,10 @@ namespace sslkit::vision {
 RobotTracker::RobotTracker(const RobotTrackerParams& p, double t, const Vec2& pos,
                            std::optional<double> orientation)
     : p_(&p), t_(t), t_accept_(t) {
-  x_.reset(pos.x(), 0, p.sigma_pos, p.init_sigma_vel);
-  y_.reset(pos.y(), 0, p.sigma_pos, p.init_sigma_vel);
+  x_.reset(pos.x(), 0, p.sigma_pos, p.init_sigma_vel, p.pos_imm);
+  y_.reset(pos.y(), 0, p.sigma_pos, p.init_sigma_vel, p.pos_imm);
   has_orient_ = orientation.has_value();
-  th_.reset(orientation.value_or(0), 0, has_orient_ ? p.sigma_orient : 10.0, p.init_sigma_omega);
+  th_.reset(orientation.value_or(0), 0, has_orient_ ? p.sigma_orient : 10.0, p.init_sigma_omega, p.orient_imm);
   updates_ = 1;
 }
 
@@ -19,11 +19,11 @@ RobotTracker::RobotTracker(const RobotTrackerParams& p, const RobotEstimate& e)
     : p_(&p), t_(e.t), t_accept_(e.t) {
   const double sp = std::sqrt(std::max(e.pos_var, p.sigma_pos * p.sigma_pos));
   // The fused velocity is good, but this camera has not confirmed it yet.
-  x_.reset(e.pos.x(), e.vel.x(), sp, p.init_sigma_vel * 0.3);
-  y_.reset(e.pos.y(), e.vel.y(), sp, p.init_sigma_vel * 0.3);
+  x_.reset(e.pos.x(), e.vel.x(), sp, p.init_sigma_vel * 0.3, p.pos_imm);
+  y_.reset(e.pos.y(), e.vel.y(), sp, p.init_sigma_vel * 0.3, p.pos_imm);
   has_orient_ = e.has_orientation;
   const double so = std::sqrt(std::max(e.orient_var, p.sigma_orient * p.sigma_orient));
-  th_.reset(e.orientation, e.omega, so, p.init_sigma_omega * 0.3);
+  th_.reset(e.orientation, e.omega, so, p.init_sigma_omega * 0.3, p.orient_imm);
   updates_ = 0;
 }
 
@@ -32,11 +32,11 @@ RobotEstimate RobotTracker::predict(double t) const {
   const double dt = std::max(0.0, t - t_);
   e.t = t;
   e.pos = {x_.pos_ahead(dt), y_.pos_ahead(dt)};
-  e.vel = {x_.vel(), y_.vel()};
+  e.vel = {x_.vel_ahead(dt), y_.vel_ahead(dt)};
   e.orientation = th_.pos_ahead(dt);
-  e.omega = th_.vel();
-  e.pos_var = 0.5 * (x_.var_ahead(dt, p_->sigma_acc) + y_.var_ahead(dt, p_->sigma_acc));
-  e.orient_var = th_.var_ahead(dt, p_->sigma_alpha);
+  e.omega = th_.vel_ahead(dt);
+  e.pos_var = 0.5 * (x_.var_ahead(dt, p_->pos_imm) + y_.var_ahead(dt, p_->pos_imm));
+  e.orient_var = th_.var_ahead(dt, p_->orient_imm);
   e.has_orientation = has_orient_;
   return e;
 }
@@ -70,28 +70,17 @@ RobotUpdate RobotTracker::update(double t, const Vec2& pos, std::optional<double
     z_th = pred_th + innov;  // unwrapped measurement
   }
   rejects_ = 0;
-  // Manoeuvre detection: an innovation far beyond its predicted spread means the
-  // robot accelerates; this step then uses the larger process noise, so the filter
-  // is smooth when the robot cruises and still follows bang-bang manoeuvres.
-  const double s_pos = std::sqrt(0.5 * (x_.var_ahead(dt, p.sigma_acc) + y_.var_ahead(dt, p.sigma_acc)) +
-                                 p.sigma_pos * p.sigma_pos);
-  const bool pos_man = (pos - pred).norm() > p.maneuver_sigmas * s_pos;
-  const double sa = pos_man ? p.sigma_acc_maneuver : p.sigma_acc;
-  x_.predict(dt, sa);
-  y_.predict(dt, sa);
-  bool th_man = false;
-  if (orientation && has_orient_) {
-    const double s_th = std::sqrt(th_.var_ahead(dt, p.sigma_alpha) + p.sigma_orient * p.sigma_orient);
-    th_man = std::abs(z_th - th_.pos_ahead(dt)) > p.maneuver_sigmas * s_th;
-  }
-  th_.predict(dt, th_man ? p.sigma_alpha_maneuver : p.sigma_alpha);
-  x_.update(pos.x(), p.sigma_pos);
-  y_.update(pos.y(), p.sigma_pos);
-  if (orientation) {
+  // The IMM weighs the steady and the manoeuvre mode by how well each predicted
+  // this detection (imm_axis.hpp).
+  x_.update(dt, pos.x(), p.sigma_pos, p.pos_imm);
+  y_.update(dt, pos.y(), p.sigma_pos, p.pos_imm);
+  if (!orientation) {
+    th_.predict(dt, p.orient_imm);  // this detection has no orientation: coast
+  } else {
     if (has_orient_) {
-      th_.update(z_th, p.sigma_orient);
+      th_.update(dt, z_th, p.sigma_orient, p.orient_imm);
     } else {
-      th_.reset(*orientation, 0, p.sigma_orient, p.init_sigma_omega);
+      th_.reset(*orientation, 0, p.sigma_orient, p.init_sigma_omega, p.orient_imm);
       has_orient_ = true;
     }
   }

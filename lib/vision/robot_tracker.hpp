@@ -1,27 +1,28 @@
 #pragma once
-// One robot as seen by one camera: constant-velocity Kalman filters for x, y and
-// the orientation (unwrapped, so it is continuous over many turns), with gates
-// on the implied speed and turn rate. The turn-rate gate (30 rad/s x dt, about
+// One robot as seen by one camera: two-mode IMM filters (imm_axis.hpp: steady
+// constant velocity / constant acceleration with jerk noise) for x, y and the
+// orientation (unwrapped, so it is continuous over many turns), with gates on
+// the implied speed and turn rate. The turn-rate gate (30 rad/s x dt, about
 // 0.4 rad at 75 Hz) rejects SSL-Vision's 90-degree pattern misreads.
 #include <cstdint>
 #include <optional>
 
 #include "geom/vec.hpp"
 #include "vision/cv_filter.hpp"
+#include "vision/imm_axis.hpp"
 
 namespace sslkit::vision {
 
 struct RobotTrackerParams {
   double sigma_pos = 0.0015;     // measurement noise, standard deviation [m]
   double sigma_orient = 0.01;    // measurement noise, standard deviation [rad]
-  double sigma_acc = 4.0;        // white-noise acceleration, standard deviation [m/s^2]
-  // Orientation process noise, tuned on ssl-evaluate generate (5 scenarios x 60 s, seeds 1
-  // and 2, 10 mrad input noise): sigma_alpha 5 -> 2 rad/s^2 and the manoeuvre value 60 -> 120
-  // rad/s^2 took the orientation RMSE from 7.60 / 7.57 to 7.3-7.4 mrad (bench-vision.md).
-  double sigma_alpha = 2.0;      // white-noise angular acceleration, std. dev. [rad/s^2]
-  double sigma_acc_maneuver = 10.0;    // ... in a step whose innovation shows a manoeuvre [m/s^2]
-  double sigma_alpha_maneuver = 120.0; // ... [rad/s^2]
-  double maneuver_sigmas = 2.5;  // innovation beyond this many predicted sigmas: manoeuvre [1]
+  // Position and orientation filters (imm_axis.hpp), tuned on ssl-evaluate generate
+  // (5 scenarios x 60 s, seeds 1 and 2, sigma 1.5 and 3 mm, 10 mrad; bench-vision.md).
+  // Low jerk noise in the manoeuvre mode fits the simulator's robots, which accelerate
+  // with piecewise-constant limits (3 m/s^2 up, 6 down, 50 rad/s^2) and settle
+  // exponentially; mode switches are rare (a few per second at most).
+  ImmAxisParams pos_imm{.sigma_steady = 0.3, .sigma_jerk = 10.0, .switch_rate = 0.5, .init_p_maneuver = 0.2};
+  ImmAxisParams orient_imm{.sigma_steady = 0.3, .sigma_jerk = 150.0, .switch_rate = 0.3, .init_p_maneuver = 0.2};
   double init_sigma_vel = 1.0;   // initial velocity uncertainty [m/s]
   double init_sigma_omega = 5.0; // initial angular-velocity uncertainty [rad/s]
   double gate_speed = 6.0;       // max implied speed between prediction and detection [m/s]
@@ -64,7 +65,7 @@ class RobotTracker {
 
  private:
   const RobotTrackerParams* p_ = nullptr;
-  CvAxis x_, y_, th_;
+  ImmAxis x_, y_, th_;
   double t_ = 0;
   double t_accept_ = 0;
   bool has_orient_ = false;

@@ -79,7 +79,15 @@ void VisionScorer::add_truth(const WorldState& w) {
   }
   for (const auto& r : w.robots())
     t.robots.push_back({key_of(r.id()), Vec2(r.pos().x(), r.pos().y()), Vec2(r.vel().x(), r.vel().y()),
-                        static_cast<double>(r.orientation())});
+                        static_cast<double>(r.orientation()), static_cast<double>(r.vel_angular()), 0.0});
+  if (!truth_.empty()) {
+    // Acceleration from the previous sample (the truth has no acceleration field).
+    const Truth& prev = truth_.back();
+    const double dt = std::max(t.t - prev.t, 1e-6);
+    for (auto& r : t.robots)
+      for (const auto& q : prev.robots)
+        if (q.key == r.key) r.accel = (r.vel - q.vel).norm() / dt;
+  }
   truth_.push_back(std::move(t));
   ++s_.truth_samples;
 }
@@ -234,7 +242,10 @@ void VisionScorer::score_world(const WorldState& w) {
     was = swap;
     if (swap) continue;
     s_.robot_pos.add(e);
-    s_.robot_orient.add(std::abs(wrap_angle(static_cast<double>(r.orientation()) - own->orient)));
+    (own->accel > o_.robot_accel ? s_.robot_pos_maneuver : s_.robot_pos_steady).add(e);
+    const double eo = std::abs(wrap_angle(static_cast<double>(r.orientation()) - own->orient));
+    s_.robot_orient.add(eo);
+    (std::abs(own->omega) > o_.turning_rate ? s_.robot_orient_turning : s_.robot_orient_steady).add(eo);
     if (r.has_vel() && finite2(r.vel())) s_.robot_vel.add((Vec2(r.vel().x(), r.vel().y()) - own->vel).norm());
   }
 }
@@ -290,6 +301,10 @@ VisionScore VisionScorer::finish() {
   for (auto& [name, e] : s_.ball) e.finish(o_.catastrophic);
   s_.robot_pos.finish(o_.catastrophic);
   s_.robot_orient.finish(1e9);
+  s_.robot_orient_turning.finish(1e9);
+  s_.robot_orient_steady.finish(1e9);
+  s_.robot_pos_maneuver.finish(o_.catastrophic);
+  s_.robot_pos_steady.finish(o_.catastrophic);
   s_.robot_vel.finish(1e9);
   return s_;
 }
@@ -320,6 +335,14 @@ std::string score_table(const VisionScore& s) {
                 "velocity rmse %.0f mm/s\n",
                 static_cast<unsigned long long>(s.robot_pos.n), s.robot_pos.rmse * 1e3, s.robot_pos.median * 1e3,
                 s.robot_pos.p95 * 1e3, s.robot_pos.max * 1e3, s.robot_orient.rmse * 1e3, s.robot_vel.rmse * 1e3);
+  o << line;
+  std::snprintf(line, sizeof line,
+                "  position rmse steady %.2f mm (n %llu) / accelerating %.2f mm (n %llu); orientation rmse steady %.2f "
+                "mrad (n %llu) / turning %.2f mrad (n %llu)\n",
+                s.robot_pos_steady.rmse * 1e3, static_cast<unsigned long long>(s.robot_pos_steady.n),
+                s.robot_pos_maneuver.rmse * 1e3, static_cast<unsigned long long>(s.robot_pos_maneuver.n),
+                s.robot_orient_steady.rmse * 1e3, static_cast<unsigned long long>(s.robot_orient_steady.n),
+                s.robot_orient_turning.rmse * 1e3, static_cast<unsigned long long>(s.robot_orient_turning.n));
   o << line;
   o << "  id swaps " << s.id_swaps << " (" << s.swap_frames << " frames), ghost robot frames " << s.ghost_robots
     << "\n\n";
@@ -352,7 +375,9 @@ std::string score_json(const VisionScore& s) {
   j["teleport_excluded"] = s.teleport_excluded;
   j["robot"] = {{"position", err(s.robot_pos)},      {"orientation", err(s.robot_orient)},
                 {"velocity", err(s.robot_vel)},      {"id_swaps", s.id_swaps},
-                {"swap_frames", s.swap_frames},      {"ghost_frames", s.ghost_robots}};
+                {"swap_frames", s.swap_frames},      {"ghost_frames", s.ghost_robots},
+                {"position_steady", err(s.robot_pos_steady)}, {"position_accelerating", err(s.robot_pos_maneuver)},
+                {"orientation_steady", err(s.robot_orient_steady)}, {"orientation_turning", err(s.robot_orient_turning)}};
   j["kicks"] = {{"counted", s.kicks_counted},         {"detected", s.kicks_detected},
                 {"recall", s.kick_recall},            {"delay_median_frames", s.kick_delay_median},
                 {"delay_p95_frames", s.kick_delay_p95}, {"false", s.false_kicks},

@@ -35,6 +35,8 @@ struct ScoreOptions {
   double slide_accel = 1.0;       // truth deceleration above this: "sliding" [m/s^2]
   double catastrophic = 0.3;      // ball errors above this are catastrophic [m]
   double swap_dist = 0.15;        // a robot this far from its own truth but near another's: a swap [m]
+  double turning_rate = 0.5;      // truth |angular velocity| above this: the robot "turns" [rad/s]
+  double robot_accel = 0.5;       // truth |acceleration| above this: the robot "manoeuvres" [m/s^2]
   double kick_settle = 0.0;       // ball errors within this after a true kick are left out [s]
   double teleport_settle = 0.3;   // ... and within this after the simulator placed the ball [s]
   CameraPositions cameras;        // for the seam regime (count() == 0: no seam regime)
@@ -64,6 +66,10 @@ struct VisionScore {
   std::map<std::string, ErrorStats> ball;   // regime -> ball position error [m]
   ErrorStats robot_pos;                     // [m]
   ErrorStats robot_orient;                  // [rad]
+  ErrorStats robot_orient_turning;          // ... while the truth turns (|omega| > turning_rate) [rad]
+  ErrorStats robot_orient_steady;           // ... otherwise [rad]
+  ErrorStats robot_pos_maneuver;            // position error while the truth accelerates [m]
+  ErrorStats robot_pos_steady;              // ... otherwise (rest or constant velocity) [m]
   ErrorStats robot_vel;                     // [m/s]
   std::uint64_t outputs = 0, truth_samples = 0;
   std::uint64_t nan_values = 0;
@@ -94,6 +100,8 @@ class VisionScorer {
     std::uint32_t key;
     Vec2 pos, vel;
     double orient;
+    double omega = 0;  // [rad/s]
+    double accel = 0;  // |dv/dt| from the neighbouring truth samples [m/s^2]
   };
   struct Truth {
     double t;

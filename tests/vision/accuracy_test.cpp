@@ -71,8 +71,8 @@ TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
   EXPECT_GT(s.robot_pos.n, 10000u);
-  EXPECT_LT(s.robot_pos.rmse, 0.0025);      // bar 2 mm
-  EXPECT_LT(s.robot_orient.rmse, 0.008);    // bar 6 mrad; measured 7.0 here (bench-vision.md: 7.4)
+  EXPECT_LT(s.robot_pos.rmse, 0.0018);      // bar 2 mm; measured 1.41 here (bench-vision.md: 1.44-1.52)
+  EXPECT_LT(s.robot_orient.rmse, 0.0062);   // bar 6 mrad; measured 5.23 here (bench-vision.md: 5.7-5.8)
   EXPECT_GE(rmse(s, "static"), 0.0);
   EXPECT_LT(rmse(s, "static"), 0.004);      // bar 3 mm
   EXPECT_LT(rmse(s, "rolling"), 0.004);     // bar 3 mm
@@ -82,7 +82,9 @@ TEST(VisionAccuracy, RobotsAtSigma3mm) {
   const VisionScore s = run({"moving"}, 0.003, 12, 8);
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
-  EXPECT_LT(s.robot_pos.rmse, 0.0045);      // bar 3 mm: NOT met yet (3.7-3.9 mm measured, bench-vision.md)
+  // Bar 3 mm (met on the 5-scenario runs: 2.5 mm, bench-vision.md). This 8 s
+  // moving-only run is harder (no static robots): 3.42 measured (3.68 before the IMM).
+  EXPECT_LT(s.robot_pos.rmse, 0.0038);
 }
 
 TEST(VisionAccuracy, KicksAndChips) {

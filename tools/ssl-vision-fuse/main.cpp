@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   app.add_option("--sigma-ball", vp.ball.tracker.sigma_pos, "ball position noise, standard deviation [m]")
       ->capture_default_str()
       ->check(CLI::Range(1e-5, 0.1));
-  app.add_option("--robot-accel", vp.robots.tracker.sigma_acc,
-                 "robot white-noise acceleration, standard deviation [m/s^2]")
+  app.add_option("--robot-accel", vp.robots.tracker.pos_imm.sigma_steady,
+                 "white-noise acceleration of a cruising robot (the filter's steady mode), std. dev. [m/s^2]")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
   app.add_option("--uuid-seed", o.uuid_seed, "seed of the tracker packet's uuid")->capture_default_str();
