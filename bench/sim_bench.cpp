@@ -24,10 +24,13 @@ EpisodeConfig bench_config() {
 }
 
 // 10 simulated seconds: controllers + physics + referee, whatever happens on the field.
-void BM_FreeKick10s(benchmark::State& state) {
+// vector_robots: robots in AVX2 lanes where the CPU has them (the default), else one by one.
+void free_kick_10s(benchmark::State& state, bool vector_robots) {
   std::uint64_t seed = 1;
+  EpisodeConfig cfg = bench_config();
+  cfg.world.vector_robots = vector_robots;
   for (auto _ : state) {
-    Episode ep(bench_config(), make_attacker(), make_defender());
+    Episode ep(cfg, make_attacker(), make_defender());
     Rng rng(seed++);
     setup_free_kick(ep.world(), ep.referee(), {TeamColor::kBlue, {1.0, -1.0}, 6, 6, 0.3}, rng);
     // Keep stepping the world after an early end, so every iteration is 10 s.
@@ -39,7 +42,11 @@ void BM_FreeKick10s(benchmark::State& state) {
   state.counters["sim_s_per_s"] = benchmark::Counter(10.0 * static_cast<double>(state.iterations()),
                                                      benchmark::Counter::kIsRate);
 }
+void BM_FreeKick10s(benchmark::State& state) { free_kick_10s(state, true); }
 BENCHMARK(BM_FreeKick10s)->Unit(benchmark::kMillisecond);
+// The same with the one-by-one robot step (bit-identical results): the AVX2 gain.
+void BM_FreeKick10sScalarRobots(benchmark::State& state) { free_kick_10s(state, false); }
+BENCHMARK(BM_FreeKick10sScalarRobots)->Unit(benchmark::kMillisecond);
 
 // Physics only: 12 robots driving around, the ball rolling.
 void BM_WorldStep12Robots(benchmark::State& state) {
