@@ -104,7 +104,12 @@ class PhysicsKick : public KickSimulator {
     fs.defenders = cfg_.rules.robots_per_team;
     sim::setup_free_kick(run.world(), run.referee(), fs, scene);
     place_defenders(run.world(), run.referee(), sim::TeamColor::kYellow, k.opponent->model, defence_seed);
-    if (s_.attacker) {
+    std::function<void(const sim::World&)> observe;
+    if (s_.attacker_run) {
+      AttackerRun a = s_.attacker_run(k, run.world());
+      *attacker = std::move(a.control);
+      observe = std::move(a.observe);
+    } else if (s_.attacker) {
       *attacker = s_.attacker(k, run.world());
     } else if (k.policy->kind == Policy::Kind::kPrimitive) {
       *attacker = primitive_attacker();
@@ -114,7 +119,10 @@ class PhysicsKick : public KickSimulator {
     }
     KickTrace trace;
     const double cap = cfg_.rules.max_ball_speed;
-    run.on_step = [&](const sim::World& w, const sim::RefereeModel&) { trace_step(w, cap, trace); };
+    run.on_step = [&](const sim::World& w, const sim::RefereeModel&) {
+      if (observe) observe(w);
+      trace_step(w, cap, trace);
+    };
     sim::EpisodeResult res = run.run();
     return classify(res.outcome, trace);
   }
@@ -127,7 +135,7 @@ class PhysicsKick : public KickSimulator {
 }  // namespace
 
 SimulatorFactory make_kick_simulator(const BatchConfig& config, KickSimSettings settings) {
-  if (settings.full_chain)
+  if (settings.full_chain && !settings.attacker_run)
     throw UsageError("the full chain (camera model -> fusion -> planner -> radio codec -> physics) is not "
                      "wired in this build yet; use --fast");
   return [&config, settings] { return std::make_unique<PhysicsKick>(config, settings); };

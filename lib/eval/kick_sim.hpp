@@ -28,14 +28,24 @@ namespace sslkit::eval {
 using AttackerFactory =
     std::function<sim::Controller(const KickSetup& kick, const sim::World& world)>;
 
+// One kick's attacker plus an optional observer called after every physics step
+// (the full chain's camera model watches the world through it; eval/full_chain.hpp).
+struct AttackerRun {
+  sim::Controller control;
+  std::function<void(const sim::World&)> observe;  // may be empty
+};
+using AttackerRunFactory = std::function<AttackerRun(const KickSetup& kick, const sim::World& world)>;
+
 struct KickSimSettings {
-  bool full_chain = false;       // camera model -> fusion -> planner -> radio codec -> physics
+  bool full_chain = false;       // camera model -> fusion -> planner -> radio codec -> physics (needs attacker_run)
   double stop_duration = 2.0;    // [s] STOP before the free-kick command (set-up time)
   double play_time = 6.0;        // [s] after the free-kick deadline before a timeout
   double control_period = 1.0 / 60;  // [s] both teams decide at the vision rate
   // Our team's controller per policy. Empty: only "primitive" is available
   // (lib/sim's scripted attacker: shoot if the lane is clear, else pass, receive, shoot).
   AttackerFactory attacker;
+  // When set, used instead of `attacker` (the full chain sets it).
+  AttackerRunFactory attacker_run;
 };
 
 // The outcome split from a finished episode and the kicks recorded during it.

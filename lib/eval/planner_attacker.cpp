@@ -1,8 +1,12 @@
 #include "eval/planner_attacker.hpp"
 
+#include <map>
+
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "plan/controller.hpp"
+#include "plan/opponent.hpp"
 #include "ssl_gc_referee_message.pb.h"
 #include "sslkit.pb.h"
 
@@ -17,15 +21,21 @@ struct PlannerRun {
 };
 }  // namespace
 
-AttackerFactory make_planner_attackers(const BatchConfig& cfg, const std::string& routines_path) {
+PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& routines_path) {
   std::string path = routines_path.empty() ? std::string(SSLKIT_DATA_DIR) + "/routines/routines.json" : routines_path;
   auto book = std::make_shared<const plan::RoutineBook>(plan::RoutineBook::load(path, cfg.rules));
   for (const auto& p : cfg.policies)
     if (p.kind == Policy::Kind::kFixed && book->find(p.routine) < 0)
       throw UsageError("no routine '" + p.routine + "' in the routine book", path);
+  // planner+initial: per-opponent initial actions as batch.cpp stored them (lib/plan's own
+  // parser reads them back, so the format is the one of data/opponents/*.json).
+  auto initial = std::make_shared<std::map<std::string, plan::InitialAction>>();
+  if (cfg.extra.contains("initial_actions"))
+    for (const auto& [name, a] : cfg.extra["initial_actions"].items())
+      (*initial)[name] =
+          plan::OpponentConfig::from_json(nlohmann::json{{"initial_action", a}}, "initial action of " + name).initial;
   const RuleSet rules = cfg.rules;
-  return [book, rules](const KickSetup& k, const sim::World&) -> sim::Controller {
-    if (k.policy->kind == Policy::Kind::kPrimitive) return primitive_attacker();
+  return [book, rules, initial](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
     plan::OpponentConfig opp;
     opp.name = k.opponent->name;
     if (k.policy->kind == Policy::Kind::kFixed) {
@@ -39,6 +49,9 @@ AttackerFactory make_planner_attackers(const BatchConfig& cfg, const std::string
         Rng rng(k.kick_seed);
         opp.allow = {names[rng.below(names.size())]};
       }
+    } else if (k.policy->kind == Policy::Kind::kPlannerInitial) {
+      auto it = initial->find(k.opponent->name);
+      if (it != initial->end()) opp.initial = it->second;
     }
     plan::ControllerOptions co;
     co.team = BLUE;
@@ -48,9 +61,18 @@ AttackerFactory make_planner_attackers(const BatchConfig& cfg, const std::string
     // per frame, so 1000 kicks fit in minutes; the live tool keeps its own.
     co.choice_nodes = 10000;
     co.refine_nodes = 250;
+    // The book outlives the controller: the factory (holding `book`) lives for the whole batch.
+    return std::make_unique<plan::Controller>(*book, opp, co);
+  };
+}
+
+AttackerFactory make_planner_attackers(const BatchConfig& cfg, const std::string& routines_path) {
+  PlannerFactory planners = make_planner_factory(cfg, routines_path);
+  return [planners](const KickSetup& k, const sim::World&) -> sim::Controller {
+    if (k.policy->kind == Policy::Kind::kPrimitive) return primitive_attacker();
     auto run = std::make_shared<PlannerRun>();
-    run->ctl = std::make_unique<plan::Controller>(*book, opp, co);
-    return [run, book](const sim::World& w, const sim::RefereeModel& ref, sim::TeamColor, sim::TeamCommands& out) {
+    run->ctl = planners(k);
+    return [run, planners](const sim::World& w, const sim::RefereeModel& ref, sim::TeamColor, sim::TeamCommands& out) {
       WorldState ws;
       w.to_truth(&ws, run->frame++);
       Referee msg;
