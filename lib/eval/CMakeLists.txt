@@ -8,8 +8,8 @@ add_custom_command(OUTPUT ${SSLKIT_BUILTIN_MODELS_CPP}
   COMMENT "Embedding the built-in defence models")
 
 sslkit_module(eval
-  SOURCES stats.cpp report.cpp restarts.cpp runner.cpp outputs.cpp defense_model.cpp model_defender.cpp kick_sim.cpp batch.cpp fit.cpp record.cpp planner_attacker.cpp
+  SOURCES stats.cpp report.cpp restarts.cpp runner.cpp outputs.cpp defense_model.cpp model_defender.cpp kick_sim.cpp batch.cpp fit.cpp record.cpp planner_attacker.cpp full_chain.cpp
           ${SSLKIT_BUILTIN_MODELS_CPP}
-  DEPS sslkit_core sslkit_geom sslkit_io sslkit_logcut sslkit_plan sslkit_sim nlohmann_json::nlohmann_json Threads::Threads)
+  DEPS sslkit_core sslkit_geom sslkit_io sslkit_logcut sslkit_plan sslkit_sim sslkit_vision sslkit_radio nlohmann_json::nlohmann_json Threads::Threads)
 # Default routine book (data/routines/routines.json) for the planner policies.
 target_compile_definitions(sslkit_eval PRIVATE SSLKIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

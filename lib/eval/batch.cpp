@@ -1,11 +1,77 @@
 #include "eval/batch.hpp"
 
+#include <map>
+#include <optional>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
 #include "core/diag.hpp"
 #include "core/error.hpp"
 #include "eval/defense_model.hpp"
+#include "eval/full_chain.hpp"
 #include "eval/planner_attacker.hpp"
+#include "plan/opponent.hpp"
+#include "radio/codec.hpp"
 
 namespace sslkit::eval {
+
+namespace {
+
+// --initial-action: loads each file with lib/plan's loader (the one ssl-plan-freekick uses),
+// keeps its initial action per opponent model in c.extra["initial_actions"] (so it is part
+// of the report's configuration) and adds the policy planner+initial when missing.
+void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
+  bool has_policy = false;
+  for (const auto& p : c.policies) has_policy |= p.kind == Policy::Kind::kPlannerInitial;
+  if (o.initial_actions.empty()) {
+    if (has_policy) throw UsageError("policy planner+initial needs --initial-action FILE", "--policy");
+    return;
+  }
+  std::set<std::string> names;
+  for (const auto& opp : c.opponents) names.insert(opp.name);
+  std::map<std::string, plan::InitialAction> given;
+  std::optional<plan::InitialAction> fallback;
+  for (const auto& item : o.initial_actions) {
+    std::string target, path = item;
+    if (auto eq = item.find('='); eq != std::string::npos) target = item.substr(0, eq), path = item.substr(eq + 1);
+    if (path.empty()) throw UsageError("no file in '" + item + "'", "--initial-action");
+    plan::OpponentConfig oc = plan::OpponentConfig::load(path);
+    if (target.empty()) {
+      target = oc.name;
+      if (!names.count(target))
+        throw UsageError("the file is for opponent '" + target +
+                             "', which is not among the opponent models; use OPPONENT=FILE (or *=FILE for all)",
+                         path);
+    } else if (target != "*" && !names.count(target)) {
+      throw UsageError("no opponent model named '" + target + "'", "--initial-action " + item);
+    }
+    if (!oc.initial.forced()) warn("no initial action in the file: planner+initial plays as planner here", path);
+    if (target == "*") {
+      if (fallback) throw UsageError("*=FILE given twice", "--initial-action");
+      fallback = oc.initial;
+    } else if (!given.emplace(target, oc.initial).second) {
+      throw UsageError("two initial actions for opponent '" + target + "'", "--initial-action");
+    }
+  }
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& opp : c.opponents) {
+    auto it = given.find(opp.name);
+    std::optional<plan::InitialAction> a = it != given.end() ? std::optional(it->second) : fallback;
+    if (!a || !a->forced()) continue;
+    nlohmann::json e = {{"type", plan::action_type_name(a->type)}};
+    if (!a->role.empty()) e["role"] = a->role;
+    j[opp.name] = e;
+  }
+  c.extra["initial_actions"] = j;
+  if (!has_policy) {
+    Policy p;
+    p.kind = Policy::Kind::kPlannerInitial;
+    c.policies.push_back(p);
+  }
+}
+
+}  // namespace
 
 BatchConfig make_batch_config(const BatchOptions& o) {
   BatchConfig c;
@@ -26,30 +92,48 @@ BatchConfig make_batch_config(const BatchOptions& o) {
            opp.source);
   }
   c.mode = o.fast ? "fast" : "full";
-  if (!o.initial_action.empty()) c.extra["initial_action_file"] = o.initial_action;
+  add_initial_actions(o, c);
+  if (!o.fast) {
+    // The chain's settings are part of the experiment: runs with other settings never merge.
+    FullChainSettings fc;
+    c.extra["full_chain"] = {{"cameras", default_camera_count(c.rules.field)},
+                             {"camera_rate", fc.camera.rate},
+                             {"predict", fc.predict},
+                             {"radio", "codec v" + std::to_string(radio::kVersion)},
+                             {"radio_rate", fc.radio.rate_hz}};
+  }
   if (!o.routines.empty()) c.extra["routines_file"] = o.routines;
   return c;
 }
 
-KickSimSettings make_kick_settings(const BatchOptions& o, const BatchConfig& cfg) {
+KickSimSettings make_kick_settings(const BatchOptions& o, const BatchConfig& cfg, ChainProfile* profile) {
   KickSimSettings s;
   s.full_chain = !o.fast;
   bool planner = false;
   for (const auto& p : cfg.policies) planner |= p.kind != Policy::Kind::kPrimitive;
-  if (planner) s.attacker = make_planner_attackers(cfg, o.routines);
-  if (!o.initial_action.empty())
-    throw UsageError("--initial-action is not implemented in this version of ssl-evaluate run");
+  if (o.fast) {
+    if (planner) s.attacker = make_planner_attackers(cfg, o.routines);
+  } else {
+    s.attacker_run =
+        make_full_chain_attackers(cfg, planner ? make_planner_factory(cfg, o.routines) : PlannerFactory{}, {}, profile);
+  }
   return s;
 }
 
-Report run_evaluation(const BatchOptions& o) {
+KickSimSettings make_kick_settings(const BatchOptions& o, const BatchConfig& cfg) {
+  return make_kick_settings(o, cfg, nullptr);
+}
+
+Report run_evaluation(const BatchOptions& o, ChainProfile* profile) {
   BatchConfig cfg = make_batch_config(o);
-  KickSimSettings settings = make_kick_settings(o, cfg);
+  KickSimSettings settings = make_kick_settings(o, cfg, profile);
   RunOptions ro;
   ro.threads = o.threads;
   if (!o.shard.empty()) ro.shard = Shard::parse(o.shard);
   ro.progress = o.progress;
   return run_batch(cfg, make_kick_simulator(cfg, settings), ro);
 }
+
+Report run_evaluation(const BatchOptions& o) { return run_evaluation(o, nullptr); }
 
 }  // namespace sslkit::eval

@@ -16,12 +16,17 @@ struct BatchOptions {
   std::vector<std::string> opponents;   // empty: built-ins
   std::uint32_t kicks = 200;
   std::string policies = "primitive,planner";
-  std::string initial_action;           // FILE, optional
+  // --initial-action [OPPONENT=]FILE...: per-opponent configurations (data/opponents/*.json,
+  // the format ssl-plan-freekick --opponent reads); only their initial_action is used, by the
+  // policy planner+initial (added to the policies when missing). FILE alone applies to the
+  // opponent model of the file's "name"; OPPONENT=FILE to that model; *=FILE to every model
+  // without its own.
+  std::vector<std::string> initial_actions;
   std::uint64_t seed = 1;
   std::string rules = "2017";
   std::string restarts;                 // FILE, optional
   std::string routines;                 // FILE, optional (planner)
-  bool fast = false;
+  bool fast = false;                    // truth -> policy -> physics; default: the full chain
   unsigned threads = 0;
   std::string shard;                    // "K/N", optional
   bool progress = true;
@@ -31,6 +36,10 @@ struct BatchOptions {
 BatchConfig make_batch_config(const BatchOptions& o);
 // The attackers available in this build for the configured policies.
 KickSimSettings make_kick_settings(const BatchOptions& o, const BatchConfig& cfg);
+struct ChainProfile;  // eval/full_chain.hpp
+KickSimSettings make_kick_settings(const BatchOptions& o, const BatchConfig& cfg, ChainProfile* profile);
 Report run_evaluation(const BatchOptions& o);
+// run_evaluation with the full chain's per-stage CPU times (profile may be null).
+Report run_evaluation(const BatchOptions& o, ChainProfile* profile);
 
 }  // namespace sslkit::eval

@@ -24,9 +24,12 @@ std::string Policy::name() const {
     case Kind::kPrimitive: return "primitive";
     case Kind::kRandom: return "random";
     case Kind::kFixed: return "fixed:" + routine;
+    case Kind::kPlannerInitial: return "planner+initial";
   }
   return "?";
 }
+
+std::string Policy::seed_name() const { return kind == Kind::kPlannerInitial ? "planner" : name(); }
 
 std::vector<Policy> Policy::parse_list(const std::string& text) {
   std::vector<Policy> out;
@@ -41,13 +44,15 @@ std::vector<Policy> Policy::parse_list(const std::string& text) {
       p.kind = Policy::Kind::kPlanner;
     } else if (item == "primitive") {
       p.kind = Policy::Kind::kPrimitive;
+    } else if (item == "planner+initial") {
+      p.kind = Policy::Kind::kPlannerInitial;
     } else if (item == "random") {
       p.kind = Policy::Kind::kRandom;
     } else if (item.rfind("fixed:", 0) == 0 && item.size() > 6) {
       p.kind = Policy::Kind::kFixed;
       p.routine = item.substr(6);
     } else {
-      throw UsageError("unknown policy '" + item + "' (planner, primitive, random or fixed:ROUTINE)",
+      throw UsageError("unknown policy '" + item + "' (planner, planner+initial, primitive, random or fixed:ROUTINE)",
                        "--policy");
     }
     if (!seen.insert(p.name()).second) throw UsageError("policy '" + item + "' given twice", "--policy");
@@ -136,7 +141,7 @@ Report run_batch(const BatchConfig& cfg, const SimulatorFactory& factory, const 
     Rng scene = Rng::derive(cfg.seed, scene_key);
     restart[t] = cfg.restarts.sample(cfg.rules.field, scene);
     scene_seed[t] = scene.next();
-    kick_seed[t] = Rng::derive(cfg.seed, scene_key ^ name_key(cfg.policies[k.policy].name())).next();
+    kick_seed[t] = Rng::derive(cfg.seed, scene_key ^ name_key(cfg.policies[k.policy].seed_name())).next();
   }
 
   std::vector<KickRecord> records(tasks.size());

@@ -24,12 +24,17 @@
 namespace sslkit::eval {
 
 // What plays our free kick (issue 9): the MAXQ-OP planner, SRC's "primitive
-// routine" baseline, a uniformly random routine per kick, or one fixed routine.
+// routine" baseline, a uniformly random routine per kick, one fixed routine, or
+// the planner with the opponent's initial action forced (--initial-action; SRC's
+// Table 4 change).
 struct Policy {
-  enum class Kind { kPlanner, kPrimitive, kRandom, kFixed };
+  enum class Kind { kPlanner, kPrimitive, kRandom, kFixed, kPlannerInitial };
   Kind kind = Kind::kPlanner;
   std::string routine;  // kFixed only
-  std::string name() const;  // "planner", "primitive", "random", "fixed:NAME"
+  std::string name() const;  // "planner", "primitive", "random", "fixed:NAME", "planner+initial"
+  // The name the kick seed derives from: planner+initial shares the planner's, so the
+  // two differ only by the initial action (a paired comparison).
+  std::string seed_name() const;
   // "planner,primitive,fixed:near-post"; UsageError on an unknown name or a duplicate.
   static std::vector<Policy> parse_list(const std::string& text);
 };

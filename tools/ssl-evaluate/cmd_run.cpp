@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "eval/batch.hpp"
+#include "eval/full_chain.hpp"
 #include "eval/outputs.hpp"
 
 namespace sslkit::evaluate {
@@ -14,6 +15,7 @@ Command add_run(CLI::App& parent) {
   struct Options {
     eval::BatchOptions batch;
     eval::ReportOutputs out;
+    bool profile = false;
   };
   auto opt = std::make_shared<Options>();
   Command c;
@@ -26,12 +28,13 @@ Command add_run(CLI::App& parent) {
   c.app->add_option("--kicks", b.kicks, "Free kicks per opponent and policy")->check(CLI::Range(1u, 10000000u))
       ->capture_default_str();
   c.app->add_option("--policy", b.policies,
-                    "Comma-separated: planner, primitive, random, fixed:ROUTINE (side by side)")
+                    "Comma-separated: planner, planner+initial, primitive, random, fixed:ROUTINE (side by side)")
       ->capture_default_str();
-  c.app->add_option("--initial-action", b.initial_action,
-                    "Per-opponent initial actions (JSON); adds the policy planner+initial")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
+  c.app->add_option("--initial-action", b.initial_actions,
+                    "Per-opponent initial actions: opponent configurations (data/opponents/*.json); FILE "
+                    "applies to the model of the file's name, OPPONENT=FILE to that model, *=FILE to all; "
+                    "adds the policy planner+initial")
+      ->type_name("[OPPONENT=]FILE...");
   c.app->add_option("--seed", b.seed, "Seed of every random choice")->capture_default_str();
   c.app->add_option("--rules", b.rules, "Rule set: 2017, div-a, div-b")->capture_default_str();
   c.app->add_option("--restarts", b.restarts, "Restart-position distribution (JSON; default: a realistic mix)")
@@ -40,22 +43,35 @@ Command add_run(CLI::App& parent) {
   c.app->add_option("--routines", b.routines, "Routine book for the planner (default: the built-in one)")
       ->type_name("FILE")
       ->check(CLI::ExistingFile);
-  c.app->add_flag("--fast", b.fast, "Truth -> planner -> physics (skip camera model, fusion and radio codec)");
+  c.app->add_flag("--fast", b.fast,
+                  "Truth -> policy -> physics (default: the full chain camera model -> fusion -> policy -> "
+                  "radio codec -> physics)");
   c.app->add_option("--threads", b.threads, "Worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
   c.app->add_option("--shard", b.shard, "Play only shard K of N (kick indices i with i % N == K-1); see merge")
       ->type_name("K/N");
+  c.app->add_flag("--profile", opt->profile,
+                  "Full chain: print the CPU time per kick of each stage (camera model, fusion, policy, radio) "
+                  "to stderr");
   opt->out.add_options(*c.app);
   c.app->add_flag_callback("--progress", [] { sslkit::Progress::force(true); }, "Show progress even when stderr is not a terminal");
   c.app->add_flag_callback("--no-progress", [] { sslkit::Progress::force(false); }, "Never show progress");
   c.app->footer(
       "Examples:\n"
-      "  ssl-evaluate run --fast --kicks 200 --policy primitive,planner --json report.json --svg report.svg\n"
-      "  ssl-evaluate run --opponents data/defense-models/zonal.json --kicks 1000 --min-rate planner=0.2\n"
+      "  ssl-evaluate run --kicks 200 --policy primitive,planner --json report.json --svg report.svg\n"
+      "  ssl-evaluate run --fast --opponents data/defense-models/zonal.json --kicks 1000 --min-rate planner=0.2\n"
+      "  ssl-evaluate run --policy planner --initial-action wall-heavy=data/opponents/erforce-like.json\n"
       "  ssl-evaluate run --shard 2/8 --seed 7 --json part2.json -q   # then: ssl-evaluate merge part*.json\n");
   c.run = [opt] {
     opt->out.thresholds();  // usage errors before any work
-    eval::Report r = eval::run_evaluation(opt->batch);
+    eval::ChainProfile prof;
+    eval::Report r = eval::run_evaluation(opt->batch, opt->profile ? &prof : nullptr);
+    if (opt->profile) {
+      if (opt->batch.fast)
+        std::cerr << "ssl-evaluate run: --profile measures the full chain; nothing to report with --fast\n";
+      else
+        std::cerr << prof.describe() << "\n";
+    }
     return opt->out.emit(r, std::cout);
   };
   return c;
