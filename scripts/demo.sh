@@ -21,19 +21,19 @@ if ! "$BIN/ssl-evaluate" run --fast --kicks 1 --policy planner --opponents built
   policies="primitive"
   missing+=("planner policy in ssl-evaluate run")
 fi
+# Table 1 runs in --fast mode (truth -> policy -> physics) to stay within the demo's time bar;
+# step 1b shows the full chain (the default mode of run) on a few kicks.
 mode=(--fast)
-if "$BIN/ssl-evaluate" run --kicks 1 --policy primitive --opponents builtin:zonal -q --no-progress >/dev/null 2>"$OUT/probe.err"; then
-  mode=()
-else
-  echo "NOT AVAILABLE YET: the full chain (camera model -> fusion -> planner -> radio codec -> physics); using --fast (truth -> physics)."
-  missing+=("full-chain mode of ssl-evaluate run")
-fi
 start=$(date +%s.%N)
 "$BIN/ssl-evaluate" run "${mode[@]}" --kicks 200 --seed 2017 --policy "$policies" --threads 2 \
   --json "$OUT/report.json" --md "$OUT/report.md" --svg "$OUT/report.svg"
 end=$(date +%s.%N)
 printf 'wall time: %.1f s on %s cores; report.json, report.md, report.svg in %s\n' \
   "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$(nproc)" "$OUT"
+
+say "1b. The full chain (camera model -> fusion -> policy -> radio codec -> physics), 10 kicks against zonal"
+"$BIN/ssl-evaluate" run --kicks 10 --seed 2017 --policy "$policies" --opponents builtin:zonal --threads 2 \
+  --no-progress --profile
 
 say "2. A defence model fitted from a log: simulate, cut the free kicks with ssl-logcut, fit"
 "$BIN/ssl-evaluate" generate --scenario free-kick --rules 2017 --cameras 4 --seed 7 -o "$OUT/kick.log" >/dev/null
