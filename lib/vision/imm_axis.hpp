@@ -30,6 +30,9 @@ struct ImmAxisParams {
   double sigma_jerk = 300.0;     // manoeuvre mode: white-noise jerk, std. dev. [unit/s^3]
   double switch_rate = 3.0;      // mode switches per second (both directions) [1/s]
   double init_p_maneuver = 0.2;  // manoeuvre probability of a new track [1]
+  // An acceleration is extrapolated at most this long; beyond it the velocity is
+  // held (a robot unseen for a while does not keep speeding up) [s].
+  double max_accel_time = 0.1;
 };
 
 class ImmAxis {
@@ -59,6 +62,16 @@ class ImmAxis {
   }
   // Advances by dt [s] without a measurement (dt <= 0 is a no-op).
   void predict(double dt, const ImmAxisParams& p) {
+    if (dt > p.max_accel_time) {
+      // A long gap: the acceleration for max_accel_time, then constant velocity.
+      predict(p.max_accel_time, p);
+      const double rest = dt - p.max_accel_time;
+      const double sa = p.sigma_jerk * p.max_accel_time;  // the acceleration the jerk can build
+      predict_steady(rest, p.sigma_steady, x_[0], P_[0]);
+      predict_steady(rest, std::max(sa, p.sigma_steady), x_[1], P_[1]);
+      combine();
+      return;
+    }
     if (dt > 0) {
       // Mixing: each mode starts from the mixture of both, weighted by the
       // probability that the mode was the other one before this step.
@@ -106,8 +119,14 @@ class ImmAxis {
   }
 
   // Mixture state dt ahead without changing the filter.
-  double pos_ahead(double dt) const { return x_c_(0) + x_c_(1) * dt + 0.5 * x_c_(2) * dt * dt; }
-  double vel_ahead(double dt) const { return x_c_(1) + x_c_(2) * dt; }
+  // (`p` only for max_accel_time.)
+  double pos_ahead(double dt, const ImmAxisParams& p) const {
+    const double da = std::min(dt, p.max_accel_time);
+    return x_c_(0) + x_c_(1) * dt + x_c_(2) * (da * dt - 0.5 * da * da);
+  }
+  double vel_ahead(double dt, const ImmAxisParams& p) const {
+    return x_c_(1) + x_c_(2) * std::min(dt, p.max_accel_time);
+  }
   // Position variance dt ahead (mixture covariance, constant-acceleration propagation,
   // plus the steady mode's process noise).
   double var_ahead(double dt, const ImmAxisParams& p) const {

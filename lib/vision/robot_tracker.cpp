@@ -31,10 +31,10 @@ RobotEstimate RobotTracker::predict(double t) const {
   RobotEstimate e;
   const double dt = std::max(0.0, t - t_);
   e.t = t;
-  e.pos = {x_.pos_ahead(dt), y_.pos_ahead(dt)};
-  e.vel = {x_.vel_ahead(dt), y_.vel_ahead(dt)};
-  e.orientation = th_.pos_ahead(dt);
-  e.omega = th_.vel_ahead(dt);
+  e.pos = {x_.pos_ahead(dt, p_->pos_imm), y_.pos_ahead(dt, p_->pos_imm)};
+  e.vel = {x_.vel_ahead(dt, p_->pos_imm), y_.vel_ahead(dt, p_->pos_imm)};
+  e.orientation = th_.pos_ahead(dt, p_->orient_imm);
+  e.omega = th_.vel_ahead(dt, p_->orient_imm);
   e.pos_var = 0.5 * (x_.var_ahead(dt, p_->pos_imm) + y_.var_ahead(dt, p_->pos_imm));
   e.orient_var = th_.var_ahead(dt, p_->orient_imm);
   e.has_orientation = has_orient_;
@@ -45,7 +45,7 @@ RobotUpdate RobotTracker::update(double t, const Vec2& pos, std::optional<double
   const RobotTrackerParams& p = *p_;
   if (t < t_ - 1e-6) return RobotUpdate::kStale;  // this camera's frames arrive in order
   const double dt = std::max(0.0, t - t_);
-  const Vec2 pred{x_.pos_ahead(dt), y_.pos_ahead(dt)};
+  const Vec2 pred{x_.pos_ahead(dt, p_->pos_imm), y_.pos_ahead(dt, p_->pos_imm)};
   const double gate = std::max(p.gate_min_pos, p.gate_speed * (t - t_accept_));
   if ((pos - pred).norm() > gate) {
     ++rejects_;
@@ -60,7 +60,7 @@ RobotUpdate RobotTracker::update(double t, const Vec2& pos, std::optional<double
   // the position of that detection (it came from a wrongly decoded pattern).
   double z_th = 0;
   if (orientation && has_orient_) {
-    const double pred_th = th_.pos_ahead(dt);
+    const double pred_th = th_.pos_ahead(dt, p_->orient_imm);
     const double innov = wrap_angle(*orientation - pred_th);
     const double ogate = std::max(p.gate_min_orient, p.gate_turn_rate * (t - t_accept_));
     if (std::abs(innov) > ogate) {

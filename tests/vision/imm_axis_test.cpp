@@ -81,11 +81,34 @@ TEST(VisionImmAxis, PredictAndShift) {
   a.reset(1.0, 2.0, 0.001, 0.01, p);
   a.predict(0.1, p);
   EXPECT_NEAR(a.pos(), 1.2, 1e-9);
-  EXPECT_NEAR(a.pos_ahead(0.1), 1.4, 1e-9);
+  EXPECT_NEAR(a.pos_ahead(0.1, p), 1.4, 1e-9);
   EXPECT_GT(a.var_ahead(0.1, p), a.pos_var());
   a.shift(-2 * 3.14159);
   EXPECT_NEAR(a.pos(), 1.2 - 2 * 3.14159, 1e-9);
-  a.update(0.01, a.pos_ahead(0.01), 0.001, p);
+  a.update(0.01, a.pos_ahead(0.01, p), 0.001, p);
   EXPECT_NEAR(a.vel(), 2.0, 0.05);
   EXPECT_TRUE(a.finite());
+}
+
+// An acceleration is not extrapolated over a long gap (a robot unseen for half a
+// second does not keep speeding up: that put a robot 0.6 m off in a 5-minute run).
+TEST(VisionImmAxis, AccelerationIsNotExtrapolatedOverLongGaps) {
+  const ImmAxisParams p{.sigma_steady = 0.3, .sigma_jerk = 10.0, .switch_rate = 0.5, .init_p_maneuver = 0.2};
+  ImmAxis a;
+  a.reset(0, 0, 0.001, 0.1, p);
+  const double dt = 1 / 75.0;
+  for (int k = 1; k <= 60; ++k) {  // accelerating at 3 m/s^2
+    const double t = k * dt;
+    a.update(dt, 1.5 * t * t, 0.001, p);
+  }
+  ASSERT_GT(a.acc(), 2.0);
+  ASSERT_GT(a.p_maneuver(), 0.5);
+  const double t_gap = 0.6;
+  const double cv = a.pos() + a.vel() * t_gap;
+  EXPECT_LT(std::abs(a.pos_ahead(t_gap, p) - cv), a.acc() * p.max_accel_time * t_gap + 1e-9);
+  EXPECT_NEAR(a.vel_ahead(t_gap, p), a.vel() + a.acc() * p.max_accel_time, 1e-9);
+  ImmAxis b = a;
+  b.predict(t_gap, p);
+  EXPECT_NEAR(b.pos(), a.pos_ahead(t_gap, p), 0.02);
+  EXPECT_TRUE(b.finite());
 }
