@@ -211,7 +211,11 @@ class MaxqPlanner {
   }
 
   // Evaluates one subtask instance (no root bookkeeping); useful for tests and for refinement.
+  // A fresh budget (nodes, max_seconds from now); the cache and Rng carry on.
   Evaluation evaluate(const Action& task, const S& s) {
+    stats_ = {};
+    deadline_ns_ = kNoDeadline;
+    if (cfg_.max_seconds > 0) deadline_ns_ = monotonic_ns() + static_cast<std::int64_t>(cfg_.max_seconds * 1e9);
     std::vector<int> d(static_cast<std::size_t>(dom_.num_tasks()), 0);
     return evaluate_state(task, s, d, false);
   }
