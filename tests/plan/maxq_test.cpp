@@ -317,6 +317,11 @@ TEST(PlanMaxq, StopModePastDeadlineReturnsTheLegalDefaultBranch) {
   EXPECT_FALSE(p.stats().budget_exhausted);
   EXPECT_EQ(full.branch.primitive().task, kRight);
   EXPECT_NEAR(full.value, dom.value_iteration({0, false, false}), 1e-3);
+  // evaluate() after a cut plan starts a fresh budget too.
+  p.plan_until({kRoot, 0}, {0, false, false}, 0);
+  auto get = p.evaluate({kGet, 0}, {0, false, false});
+  EXPECT_FALSE(p.stats().budget_exhausted);
+  EXPECT_EQ(get.branch.primitive().task, kRight);
 }
 
 TEST(PlanMaxq, StopModeReturnsTheHintOnlyWhileItIsLegal) {
