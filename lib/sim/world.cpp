@@ -47,15 +47,11 @@ inline Vec2 to_global(const SimRobot& r, const Vec2& l) {
   return {l.x() * r.cos_o - l.y() * r.sin_o, l.x() * r.sin_o + l.y() * r.cos_o};
 }
 
-// Moves v towards target by at most `limit` (vector).
-inline void approach(Vec2& v, const Vec2& target, double limit) {
-  Vec2 dv = target - v;
-  double n2 = dv.squaredNorm();
-  if (n2 <= limit * limit) {
-    v = target;
-  } else {
-    v += dv * (limit / std::sqrt(n2));
-  }
+// At rest and told to stay: nothing to step. Most robots turn or move, so those
+// fields come first (the test stops at the first non-zero).
+inline bool at_rest(const SimRobot& r) {
+  return r.vel_angular == 0 && r.vel.x() == 0 && r.vel.y() == 0 && r.cmd.vel_angular == 0 &&
+         r.cmd.vel.x() == 0 && r.cmd.vel.y() == 0;
 }
 
 // [m] robot pairs further apart than this (plus their radii) along x are not measured.
@@ -246,18 +242,14 @@ void World::step_robots(double dt) {
   // time in AVX2 lanes when the CPU has them (step_robots_avx2), else one by one
   // (step_robot). Both do the same IEEE operations in the same order (no FMA), so
   // the results are identical bit for bit (tests/sim compares the two paths).
-  SimRobot* active[2 * kMaxRobotsPerTeam + 4];
-  int n = 0;
-  for (int i : sorted_) {
-    SimRobot& r = robots_[i];
-    // Most robots turn or move: test those first and stop at the first non-zero.
-    if (r.vel_angular == 0 && r.vel.x() == 0 && r.vel.y() == 0 && r.cmd.vel_angular == 0 &&
-        r.cmd.vel.x() == 0 && r.cmd.vel.y() == 0)
-      continue;
-    active[n++] = &r;
-  }
 #if SSLKIT_SIM_AVX2
   if (use_avx2_) {
+    SimRobot* active[2 * kMaxRobotsPerTeam + 4];
+    int n = 0;
+    for (int i : sorted_) {
+      SimRobot& r = robots_[i];
+      if (!at_rest(r)) active[n++] = &r;
+    }
     // Robots at rest fill the last group of four (their results are at rest again);
     // nullptr ends the list of groups.
     int end = n;
@@ -268,7 +260,10 @@ void World::step_robots(double dt) {
     return;
   }
 #endif
-  for (int k = 0; k < n; ++k) step_robot(*active[k], dt);
+  for (int i : sorted_) {
+    SimRobot& r = robots_[i];
+    if (!at_rest(r)) step_robot(r, dt);
+  }
 }
 
 void World::step_robot(SimRobot& r, double dt) {
