@@ -105,17 +105,27 @@ Controller::View Controller::view(const WorldState& world, const Referee* ref) c
   return v;
 }
 
-void Controller::decide(const View& v, bool full) {
+void Controller::decide(const View& v, bool full, bool final_kick) {
   FkState s = v.s;
   const auto t0 = std::chrono::steady_clock::now();
   if (full || top_.empty()) {
     planner_.set_budget(full ? opt_.choice_nodes : opt_.refine_nodes, 0);
     decision_ = planner_.decide(s, v.goalie);
     top_.clear();
-    for (const auto& a : decision_.alternatives) {
-      if (static_cast<int>(top_.size()) >= opt_.refine_top) break;
-      top_.push_back(book_.find(a.routine));
+    if (decision_.valid && opt_.lock_routine) {
+      // Refinement stays within the chosen routine: teammates switching routines from frame
+      // to frame never reach any formation.
+      top_.push_back(decision_.routine);
+    } else {
+      for (const auto& a : decision_.alternatives) {
+        if (static_cast<int>(top_.size()) >= opt_.refine_top) break;
+        top_.push_back(book_.find(a.routine));
+      }
     }
+  } else if (final_kick) {
+    // About to commit the place kicker: the full budget, within the refined routines.
+    planner_.set_budget(opt_.choice_nodes, 0);
+    decision_ = planner_.decide(s, v.goalie, &top_);
   } else {
     planner_.set_budget(opt_.refine_nodes, 0);
     decision_ = planner_.decide(s, v.goalie, &top_);
@@ -266,13 +276,17 @@ void Controller::act_execute(const View& v, Output& out) {
     SkillCommand c;
     if (i == v.s.place_kicker) {
       if (decision_.valid && decision_.is_kick) {
+        SkillParams kp = opt_.skills;
+        kp.turn_with_ball = false;  // the restart kick is its first and only touch
         c = kick_ball(r, v.s.ball, decision_.kick.target, decision_.kick.speed,
-                      decision_.kick.chip ? KickType::kChip : KickType::kFlat, obstacles(v, i, false), opt_.skills);
+                      decision_.kick.chip ? KickType::kChip : KickType::kFlat, obstacles(v, i, false), kp);
       } else {
         // Waiting for the formation (Position) or no legal branch: stand ready behind the ball
         // facing the goal; the planner turns this into a kick before the deadline.
         double h = angle_of(Vec2(opt_.rules.field.half_length(), 0) - v.s.ball);
-        c.motion = move_to(r, v.s.ball - unit(h) * opt_.skills.approach, h, obstacles(v, i, false), opt_.skills);
+        auto obs = obstacles(v, i, false);
+        obs.push_back({v.s.ball, 0.12});  // never bump the ball while waiting (double touch)
+        c.motion = move_to(r, v.s.ball - unit(h) * (opt_.skills.approach + 0.1), h, obs, opt_.skills);
       }
     } else if (i == v.goalie) {
       Vec2 home(-opt_.rules.field.half_length() + 0.2, 0);
@@ -280,17 +294,26 @@ void Controller::act_execute(const View& v, Output& out) {
     } else if (ctx && ctx->role[static_cast<std::size_t>(i)] >= 0) {
       auto ii = static_cast<std::size_t>(i);
       Vec2 to = since >= ctx->delay[ii] ? ctx->target[ii] : ctx->start[ii];
-      c.motion = move_to(r, to, angle_of(v.s.ball - to), obstacles(v, i, false), opt_.skills);
+      double face = angle_of(v.s.ball - to);
+      // The receiver of a planned one-touch shot waits facing the goal.
+      if (static_cast<int>(r.id) == receiver_id_ && decision_.valid && decision_.is_kick &&
+          FreeKickDomain::is_redirect(decision_.first))
+        face = angle_of(planner_.domain().redirect_target(decision_.first) - to);
+      c.motion = move_to(r, to, face, obstacles(v, i, false), opt_.skills);
     }
     command(v, i, c, out);
   }
 }
 
 void Controller::act_play(const View& v, Output& out) {
-  BallParams prm;
-  BallTrajectory traj = BallTrajectory::from_state(v.ball3, v.ball_vel3, prm);
+  // The same ball model as the planner's races.
+  BallTrajectory traj = BallTrajectory::from_state(v.ball3, v.ball_vel3, opt_.planner.race.ball);
+  // After the holder's follow-up decision the domain holds that decision's contexts only.
+  const Decision& d = have_follow_ ? follow_ : decision_;
+  const auto& contexts = planner_.domain().contexts();
   const RoutineContext* ctx = nullptr;
-  if (decision_.valid) ctx = &planner_.domain().contexts()[static_cast<std::size_t>(decision_.context)];
+  if (d.valid && d.context >= 0 && d.context < static_cast<int>(contexts.size()))
+    ctx = &contexts[static_cast<std::size_t>(d.context)];
   for (int i = 0; i < v.s.n_ours; ++i) {
     const Robot& r = v.s.ours[static_cast<std::size_t>(i)];
     SkillCommand c;
@@ -298,6 +321,12 @@ void Controller::act_play(const View& v, Output& out) {
     if (holder && have_follow_ && follow_.valid && follow_.is_kick) {
       c = kick_ball(r, v.s.ball, follow_.kick.target, follow_.kick.speed,
                     follow_.kick.chip ? KickType::kChip : KickType::kFlat, obstacles(v, i, false), opt_.skills);
+    } else if (static_cast<int>(r.id) == receiver_id_ && holder_id_ < 0 && decision_.valid &&
+               FreeKickDomain::is_redirect(decision_.first)) {
+      // One-touch: meet the pass facing the goal, kicker armed.
+      const FreeKickDomain& dom = planner_.domain();
+      c = redirect(r, traj, dom.redirect_target(decision_.first), dom.redirect_speed(), obstacles(v, i, false),
+                   opt_.skills);
     } else if (static_cast<int>(r.id) == receiver_id_ || holder) {
       c = receive(r, traj, obstacles(v, i, false), opt_.skills);
     } else if (i == v.goalie) {
@@ -360,6 +389,7 @@ Controller::Output Controller::step(const WorldState& world, const Referee* ref,
       have_follow_ = false;
       holder_id_ = -1;
       locked_ = false;
+      executed_ = false;
       if (v.s.place_kicker >= 0) kicker_id_ = static_cast<int>(v.s.ours[static_cast<std::size_t>(v.s.place_kicker)].id);
     }
     if (phase_ == Phase::kDone) return out;
@@ -377,8 +407,13 @@ Controller::Output Controller::step(const WorldState& world, const Referee* ref,
         return out;
       } else {
         bool first = !have_decision_ || top_.empty();
-        decide(v, false);
-        if (decision_.valid && decision_.is_kick) locked_ = true;
+        // The defence has set up: one full choice at the command, refinement afterwards.
+        decide(v, !executed_);
+        executed_ = true;
+        if (decision_.valid && decision_.is_kick) {
+          decide(v, false, true);
+          if (decision_.valid && decision_.is_kick) locked_ = true;
+        }
         std::string key = decision_.routine_name + "|" + (decision_.branch_names.size() > 1 ? decision_.branch_names[1] : "");
         if (first || key != last_key_) out.plans.push_back(make_plan(v, "execute"));
         last_key_ = key;
@@ -411,7 +446,7 @@ Controller::Output Controller::step(const WorldState& world, const Referee* ref,
       for (int i = 0; i < v.s.n_ours; ++i) {
         const Robot& r = v.s.ours[static_cast<std::size_t>(i)];
         if (static_cast<int>(r.id) == kicker_id_) continue;
-        if ((r.pos - v.s.ball).norm() < 0.15 && ball_speed < 1.0) {
+        if (((r.pos - v.s.ball).norm() < 0.15 && ball_speed < 1.0) || ball_on_dribbler(r, v.s.ball)) {
           holder_id_ = static_cast<int>(r.id);
           FkState s = v.s;
           s.in_play = true;

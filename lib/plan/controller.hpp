@@ -27,7 +27,8 @@ struct ControllerOptions {
   PlannerOptions planner;              // seed, search options, race parameters
   std::uint64_t choice_nodes = 40000;  // budget of the full routine choice (during STOP)
   std::uint64_t refine_nodes = 2500;   // budget per frame of the refinement (deterministic)
-  int refine_top = 3;                  // routines refined per frame
+  int refine_top = 3;                  // routines refined per frame (when not lock_routine)
+  bool lock_routine = true;            // refine only the routine of the last full choice
   double play_timeout = 6.0;           // [s] after the kick: the play is over
   bool timing = false;                 // report wall-clock think time (breaks byte-identity)
   SkillParams skills;
@@ -59,7 +60,8 @@ class Controller {
     bool has_ball = false;
   };
   View view(const WorldState& world, const Referee* ref) const;
-  void decide(const View& v, bool full);
+  // full: choice over all routines; final_kick: the choice budget within the refined routines.
+  void decide(const View& v, bool full, bool final_kick = false);
   Plan make_plan(const View& v, const char* phase) const;
   void act_prepare(const View& v, Output& out);
   void act_execute(const View& v, Output& out);
@@ -89,6 +91,7 @@ class Controller {
   Decision follow_;                // decision of the holder after a reception
   bool have_follow_ = false;
   bool locked_ = false;            // the place kicker committed to the planned kick
+  bool executed_ = false;          // the full choice after the free-kick command was made
   std::string result_;
   std::string last_key_;
   double think_ = 0;               // [s] wall time of the last decision (reported with timing)           // routine + first action of the last emitted plan

@@ -108,7 +108,9 @@ void FreeKickDomain::prepare(const FkState& s0, int goalie, const std::vector<in
   Zone zone = classify_zone(s0.ball, f);
   for (std::size_t k = 0; k < book_.routines.size() && ctx_.size() < 1023; ++k) {
     const Routine& r = book_.routines[k];
-    if ((opt_.match_zone && r.zone != zone) || !opp_.allowed(r)) continue;
+    // An explicit list (the holder's follow-up within the running routine) is not filtered by
+    // zone: the ball has moved since the restart.
+    if ((opt_.match_zone && !only && r.zone != zone) || !opp_.allowed(r)) continue;
     if (only && std::find(only->begin(), only->end(), static_cast<int>(k)) == only->end()) continue;
     RoutineContext c;
     c.routine = static_cast<int>(k);
@@ -179,6 +181,51 @@ double FreeKickDomain::shoot_speed(int idx) const {
   return opt_.shoot_speeds[static_cast<std::size_t>(std::clamp(idx, 0, static_cast<int>(opt_.shoot_speeds.size()) - 1))];
 }
 
+Vec2 FreeKickDomain::aim_point(int ti) const {
+  const Field& f = rules_.rules().field;
+  int n = std::max(1, opt_.shoot_targets);
+  double frac = n == 1 ? 0.5 : (ti + 0.5) / n;
+  return Vec2(f.half_length(), (frac - 0.5) * (f.goal_width - 4 * f.ball_radius));
+}
+
+Vec2 FreeKickDomain::redirect_target(const Action& a) const { return aim_point(local_of(a.param) % 16 - 8); }
+
+double FreeKickDomain::redirect_speed() const {
+  return std::max(1.0, rules_.rules().max_ball_speed - opt_.redirect_shot_margin);
+}
+
+void FreeKickDomain::react(FkState& s, const Vec2& to, double dt) const {
+  const double run = dt - race_.opp.reaction_delay;
+  if (run <= 0) return;
+  const Field& f = rules_.rules().field;
+  // The chasers: the opponents nearest to the point (goalie excluded).
+  std::array<std::pair<double, int>, kMaxRobots> near{};
+  int m = 0;
+  for (int j = 0; j < s.n_theirs; ++j)
+    if (j != s.goalie_theirs) near[static_cast<std::size_t>(m++)] = {(s.theirs[static_cast<std::size_t>(j)].pos - to).squaredNorm(), j};
+  std::sort(near.begin(), near.begin() + m);
+  for (int k = 0; k < std::min(m, opt_.chasers); ++k) {
+    Robot& o = s.theirs[static_cast<std::size_t>(near[static_cast<std::size_t>(k)].second)];
+    Vec2 d = to - o.pos;
+    double n = d.norm();
+    if (n < 0.2) continue;
+    Vec2 stop = to - d / n * 0.2;  // at the ball, not through our receiver
+    run_towards(o, stop, run, race_.opp);
+  }
+  if (s.goalie_theirs >= 0) {
+    // Goalie: onto the bisector of the new shot, at its current distance from the goal.
+    Robot& g = s.theirs[static_cast<std::size_t>(s.goalie_theirs)];
+    Vec2 goal(f.half_length(), 0);
+    double depth = std::max(0.05, (g.pos - goal).norm());
+    Vec2 p1(f.half_length(), f.goal_width / 2), p2(f.half_length(), -f.goal_width / 2);
+    double d1 = (p1 - to).norm(), d2 = (p2 - to).norm();
+    Vec2 on_line = p2 + (p1 - p2) * (d2 / std::max(1e-9, d1 + d2));
+    Vec2 dir = to - on_line;
+    dir = dir.norm() > 1e-9 ? Vec2(dir.normalized()) : Vec2(-1, 0);
+    run_towards(g, on_line + dir * depth, run, race_.opp);
+  }
+}
+
 Vec2 FreeKickDomain::receive_point(int ctx, int r, const FkState& s) const {
   // Before the restart the receiver's role target; afterwards where the robot is.
   if (s.in_play) return s.ours[static_cast<std::size_t>(r)].pos;
@@ -191,7 +238,8 @@ double FreeKickDomain::pass_speed(const Action& a, const FkState& s) const {
   Vec2 from = s.ball, to = receive_point(ctx_of(a.param), r, s);
   double dist = (to - from).norm();
   if (owner_of(a.param) == kLob) return chip_speed_for(dist * 0.85, race_.chip_elevation);
-  double arrive = opt_.pass_arrive_speeds[static_cast<std::size_t>(std::clamp(v, 0, static_cast<int>(opt_.pass_arrive_speeds.size()) - 1))];
+  double arrive = v >= 8 ? opt_.redirect_arrive_speed
+                         : opt_.pass_arrive_speeds[static_cast<std::size_t>(std::clamp(v, 0, static_cast<int>(opt_.pass_arrive_speeds.size()) - 1))];
   // Never above the rule cap: a flat pass is tuned, not capped by the checker.
   return flat_speed_for(dist, arrive, rules_.rules().max_ball_speed, race_.ball);
 }
@@ -201,12 +249,8 @@ Kick FreeKickDomain::kick_of(const Action& a, const FkState& s) const {
   k.from = s.ball;
   int owner = a.task == kPass || a.task == kLob || a.task == kShoot ? a.task : owner_of(a.param);
   int local = local_of(a.param);
-  const Field& f = rules_.rules().field;
   if (owner == kShoot) {
-    int n = std::max(1, opt_.shoot_targets);
-    int ti = local / 4;
-    double frac = n == 1 ? 0.5 : (ti + 0.5) / n;
-    k.target = Vec2(f.half_length(), (frac - 0.5) * (f.goal_width - 4 * f.ball_radius));
+    k.target = aim_point(local / 4);
     k.speed = shoot_speed(local % 4);
     k.chip = false;
   } else {
@@ -328,8 +372,11 @@ void FreeKickDomain::children(const Action& a, const FkState& s, std::vector<Act
       }
       int nspeeds = first ? static_cast<int>(opt_.pass_arrive_speeds.size()) : 1;
       for (int rv : recv) {
-        if (allowed(ActionType::kPass, rv))
+        if (allowed(ActionType::kPass, rv)) {
           for (int v = 0; v < nspeeds; ++v) out.push_back({kPass, pack(kPass, ctx, rv * 16 + v)});
+          if (opt_.redirect)
+            for (int ti = 0; ti < std::min(opt_.shoot_targets, 8); ++ti) out.push_back({kPass, pack(kPass, ctx, rv * 16 + 8 + ti)});
+        }
         int role = c.role[static_cast<std::size_t>(rv)];
         bool lob_ok = role < 0 || r.roles[static_cast<std::size_t>(role)].lob;
         if (first && lob_ok && allowed(ActionType::kLob, rv)) out.push_back({kLob, pack(kLob, ctx, rv * 16)});
@@ -364,6 +411,7 @@ bool FreeKickDomain::active(const Action& a, const FkState& s) const {
     case kFreeKick: return true;
     case kRoutine: return s.end == End::kNone && s.holder >= 0;
     case kPosition: {
+      if (s.t >= opt_.formation_deadline) return false;
       // Nothing left to wait for: the formation stands (within formation_wait seconds).
       double rem = 0;
       slowest_teammate(ctx_of(a.param), s, &rem);
@@ -377,6 +425,13 @@ bool FreeKickDomain::active(const Action& a, const FkState& s) const {
     case kPass:
     case kLob:
       if (local_of(a.param) / 16 == s.holder) return false;
+      if (is_redirect(a)) {
+        // The receiver must be in shooting range, and the ball's turn not too sharp.
+        Vec2 at = receive_point(ctx_of(a.param), local_of(a.param) / 16, s);
+        Vec2 aim = redirect_target(a);
+        if ((aim - at).norm() > opt_.max_shot_distance) return false;
+        if (std::abs(wrap_angle(angle_of(aim - at) - angle_of(at - s.ball))) > opt_.redirect_max_angle) return false;
+      }
       return violation(a, s) == Violation::kNone;
     default: return violation(a, s) == Violation::kNone;
   }
@@ -423,7 +478,9 @@ double FreeKickDomain::heuristic(const Action& a, const FkState& s) const {
       if (s.holder < 0 || s.end != End::kNone) return 0;
       if ((Vec2(f.half_length(), 0) - s.ball).norm() > opt_.max_shot_distance) return 0;
       rollouts_ += static_cast<std::uint64_t>(std::max(1, opt_.shoot_targets));
-      double p = best_shot_probability(s, s.ball, rules_.rules().max_ball_speed, opt_.shoot_targets, race_, f);
+      RaceParams rp = race_;
+      if (s.in_play) rp.opp.reaction_delay = 0;  // the defence is already reacting
+      double p = best_shot_probability(s, s.ball, rules_.rules().max_ball_speed, opt_.shoot_targets, rp, f);
       return p * opp_.rewards.goal;
     }
     case kPass:
@@ -431,7 +488,7 @@ double FreeKickDomain::heuristic(const Action& a, const FkState& s) const {
     case kShoot:
     case kKickTo: {
       RaceResult r = race_of(a, s);
-      return expected_reward(r, owner_of(a.param) == kShoot);
+      return expected_reward(r, owner_of(a.param) == kShoot || is_redirect(a));
     }
     default: return 0;
   }
@@ -454,8 +511,33 @@ RaceResult FreeKickDomain::race_of(const Action& a, const FkState& s) const {
   }
   ++rollouts_;
   const Field& f = rules_.rules().field;
-  RaceResult r = owner_of(a.param) == kShoot ? shot_race(aimed, k, race_, f)
-                                             : pass_race(aimed, k, local_of(a.param) / 16, race_, f);
+  // Once the ball is in play the opponents are already reacting (a follow-up kick comes
+  // after a reception, later than any reaction delay).
+  RaceParams rp = race_;
+  if (s.in_play) rp.opp.reaction_delay = 0;
+  RaceResult r = owner_of(a.param) == kShoot ? shot_race(aimed, k, rp, f)
+                                             : pass_race(aimed, k, local_of(a.param) / 16, rp, f);
+  if (is_redirect(a) && r.p_success > 0) {
+    // The one-touch shot from the receive point, against the opponents as they are when the
+    // ball arrives (chasers closing in, goalie shifted), already reacting.
+    FkState n = aimed;
+    advance(n, ctx_of(a.param), r.t_arrival, nullptr);
+    react(n, r.arrival, r.t_arrival);
+    n.ball = r.arrival;
+    n.in_play = true;
+    RaceParams sp = race_;
+    sp.opp.reaction_delay = std::max(0.0, race_.opp.reaction_delay - r.t_arrival);
+    Kick shot{r.arrival, redirect_target(a), redirect_speed(), false};
+    ++rollouts_;
+    RaceResult sr = shot_race(n, shot, sp, f);
+    RaceResult c = r;
+    c.p_success = r.p_success * sr.p_success;
+    c.p_intercepted = r.p_intercepted + r.p_success * (sr.p_intercepted + sr.p_loose);
+    c.p_out = r.p_out + r.p_success * sr.p_out;
+    c.p_loose = r.p_loose;
+    c.t_arrival = r.t_arrival + sr.t_arrival;
+    r = c;
+  }
   m.key = key;
   m.r = r;
   m.aimed = aimed;
@@ -467,7 +549,7 @@ void FreeKickDomain::race_outcomes(const Action& a, const FkState& s, Rng& rng, 
   RaceResult r = race_of(a, s);
   std::uint64_t key = memo_key(a, s);
   const FkState& base = memo_[key & (memo_.size() - 1)].aimed;
-  const bool shot = owner_of(a.param) == kShoot;
+  const bool shot = owner_of(a.param) == kShoot || is_redirect(a);
   const Rewards& w = opp_.rewards;
   auto ended = [&](End e, double p, double rew) {
     if (p < 1e-4) return;
@@ -488,6 +570,7 @@ void FreeKickDomain::race_outcomes(const Action& a, const FkState& s, Rng& rng, 
     FkState n = base;
     int recv = local_of(a.param) / 16;
     advance(n, ctx_of(a.param), r.t_arrival, opt_.opp_samples > 0 ? &rng : nullptr);
+    react(n, r.arrival, r.t_arrival);
     n.ball = r.arrival;
     n.holder = recv;
     Robot& rb = n.ours[static_cast<std::size_t>(recv)];
@@ -612,7 +695,9 @@ std::string FreeKickDomain::name(const Action& a, const FkState& s) const {
     case kPass:
     case kLob: {
       Kick k = kick_of(a, s);
-      o << fk_task_name(a.task) << "(" << role_name(local_of(a.param) / 16) << "," << k.speed << ")";
+      o << fk_task_name(a.task) << "(" << role_name(local_of(a.param) / 16) << "," << k.speed;
+      if (is_redirect(a)) o << ",redirect y=" << redirect_target(a).y();
+      o << ")";
       return o.str();
     }
     case kShoot: {

@@ -61,6 +61,16 @@ struct SearchOptions {
   int depth_routine = 2;            // D[Routine]: kicker action, receiver action, then heuristic
   double formation_wait = 0.25;     // [s] waiting for less than this is not offered (formation stands)
   bool match_zone = true;           // only routines of the kick's zone (false: all, for benchmarks)
+  // One-touch redirects: Pass(receiver, goal aim point) -- the receiver stands on the ball
+  // path facing the goal and kicks the arriving ball on at once (no reception, no turn).
+  bool redirect = true;
+  double redirect_arrive_speed = 3.0;  // [m/s] ball speed at the redirecting receiver
+  double redirect_max_angle = 1.75;    // [rad] largest turn of the ball's direction (~100 deg)
+  double redirect_shot_margin = 0.3;   // [m/s] shot speed under the rule cap (the robot may move)
+  // No waiting for the formation after this long [s after the command]: a runner blocked by
+  // a defender never "arrives", and waiting for it only lets the defence settle.
+  double formation_deadline = 3.0;
+  int chasers = 2;                  // opponents that run at the ball while a pass travels
 };
 
 // One routine resolved for the current kick: which robot plays which role, where it goes.
@@ -110,6 +120,10 @@ class FreeKickDomain : public Domain<FkState> {
   Kick kick_of(const Action& a, const FkState& s) const;
   // The race of that kick from s (after turning to aim, if needed).
   RaceResult race_of(const Action& a, const FkState& s) const;
+  // A Pass that is a one-touch redirect, and its aim point on the goal line.
+  static bool is_redirect(const Action& a) { return (a.task == kPass || owner_of(a.param) == kPass) && (local_of(a.param) % 16) >= 8; }
+  Vec2 redirect_target(const Action& a) const;
+  double redirect_speed() const;
   // Human-readable name of a subtask instance in state s, e.g. "Pass(near-post,2.5)".
   std::string name(const Action& a, const FkState& s) const;
   // Why an action is not active in s ("" if it is); for tests and logs.
@@ -132,6 +146,10 @@ class FreeKickDomain : public Domain<FkState> {
   double shoot_speed(int idx) const;
   double pass_speed(const Action& a, const FkState& s) const;
   Vec2 receive_point(int ctx, int r, const FkState& s) const;
+  Vec2 aim_point(int ti) const;
+  // Opponents after a pass of `dt` seconds to `to`: the nearest `chasers` run at it (after
+  // their reaction delay), the goalie shifts to cover a shot from there.
+  void react(FkState& s, const Vec2& to, double dt) const;
   void race_outcomes(const Action& a, const FkState& s, Rng& rng, bool with_rewards, bool keep_kicked,
                      std::vector<Outcome<FkState>>& out) const;
   Violation violation(const Action& a, const FkState& s) const;

@@ -155,6 +155,7 @@ RaceResult pass_race(const FkState& s, const Kick& k, int receiver, const RacePa
   r.receiver_slack = t_at - t_recv;
   // A chip must also be low enough when it reaches the receiver.
   double p_recv = traj.touchable_at(t_at) ? sigmoid(r.receiver_slack / p.slack_scale) : 0.2;
+  if (k.chip) p_recv *= p.chip_receive;
   r.p_success = clear * p_recv;
   double rest = clear * (1 - p_recv);
   if (f.in_field(traj.stop_pos())) r.p_loose = rest;

@@ -23,6 +23,9 @@ struct RaceParams {
   double shot_sigma = 0.035;     // [rad] kick direction noise (1 sigma) for shots
   double chip_elevation = 0.7853981633974483;  // [rad] 45 degrees
   double goalie_bonus = 0.1;     // [s] a keeper dives: counts as this much faster on the goal line
+  double chip_receive = 0.35;    // chance to trap a chip that reaches the receiver still hopping
+                                 // (the dribbler catches only a ball on the ground; in lib/sim
+                                 // most chipped passes bounce off or over the receiver)
 };
 
 struct Kick {

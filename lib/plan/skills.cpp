@@ -59,20 +59,98 @@ Motion move_to(const Robot& r, const Vec2& target, double heading, const std::ve
   return m;
 }
 
-SkillCommand receive(const Robot& r, const BallTrajectory& ball, const std::vector<Obstacle>& obstacles,
-                     const SkillParams& p) {
-  SkillCommand c;
+namespace {
+// Where to meet the ball: the first sampled point of the path the robot reaches at rest
+// `margin` seconds before the ball (else the earliest interception, passing through).
+// Returns the meeting point and the ball's direction of travel there.
+bool meet_point(const Robot& r, const BallTrajectory& ball, const SkillParams& p, double margin, Vec2* at,
+                Vec2* travel) {
+  MotionLimits l = p.limits;
+  l.reaction_delay = 0;
+  const double t_stop = std::min(ball.stop_time(), 4.0);
+  const double step = 0.04;
+  // Start at the path point nearest to the robot (least running, so it can stand still when
+  // the ball comes) and search outwards, later points first.
+  double t0 = 0, best = 1e18;
+  for (double t = step; t < t_stop; t += step) {
+    double d = (ball.pos_at(t) - r.pos).squaredNorm();
+    if (d < best) best = d, t0 = t;
+  }
+  const int n = static_cast<int>(t_stop / step) + 1;
+  for (int k = 0; k < 2 * n; ++k) {
+    double t = t0 + ((k + 1) / 2) * step * (k % 2 ? -1 : 1);
+    if (t <= 0 || t >= t_stop || !ball.touchable_at(t)) continue;
+    Vec2 q = ball.pos_at(t);
+    Vec2 u = ball.pos_at(std::min(t + 0.01, ball.stop_time())) - q;
+    if (u.norm() < 1e-6) continue;
+    u.normalize();
+    // The robot centre stands behind the contact point, the ball meets its front.
+    Vec2 stand = q + u * p.center_to_front;
+    // Already standing there (no need to get there early) or there in time at rest.
+    if ((stand - r.pos).norm() < 0.06 || BangBang2D(r.pos, r.vel, stand, l).duration() + margin <= t) {
+      *at = q;
+      *travel = u;
+      return true;
+    }
+  }
   InterceptOptions io;
   io.dt = 0.05;
   Interception it = earliest_interception(ball, r.pos, r.vel, p.limits, io);
-  Vec2 at = it.possible() ? it.point : ball.stop_pos();
-  Vec2 ball_now = ball.pos_at(0);
-  double face = angle_of(ball_now - at);
-  if ((ball_now - at).norm() < 1e-6) face = r.theta;
-  // Stand so that the ball meets the dribbler: behind the point, on the ball's side.
-  Vec2 stand = at + unit(face + kPi) * 0.0;
+  if (!it.possible()) return false;
+  *at = it.point;
+  Vec2 u = ball.pos_at(std::min(it.t + 0.01, t_stop)) - it.point;
+  *travel = u.norm() > 1e-6 ? Vec2(u.normalized()) : Vec2(unit(r.theta + kPi));
+  return true;
+}
+}  // namespace
+
+bool ball_on_dribbler(const Robot& r, const Vec2& ball) {
+  Vec2 d = ball - r.pos;
+  double fx = d.dot(unit(r.theta)), fy = d.dot(unit(r.theta + kPi / 2));
+  return fx > 0.06 && fx < 0.135 && std::abs(fy) < 0.06;
+}
+
+double kicker_speed_for(const Vec2& robot_vel, double heading, double elevation, double speed) {
+  // |v + s e| = speed with e the unit launch direction (3-D): s = -(v.e) + sqrt((v.e)^2 - |v|^2 + speed^2).
+  Vec2 h = unit(heading) * std::cos(elevation);
+  double ve = robot_vel.dot(h);
+  double disc = ve * ve - robot_vel.squaredNorm() + speed * speed;
+  if (disc <= 0) return 0.5;
+  return std::max(0.5, -ve + std::sqrt(disc));
+}
+
+SkillCommand receive(const Robot& r, const BallTrajectory& ball, const std::vector<Obstacle>& obstacles,
+                     const SkillParams& p, double receive_margin) {
+  SkillCommand c;
+  Vec2 at, travel;
+  if (!meet_point(r, ball, p, receive_margin, &at, &travel)) {
+    at = ball.stop_pos();
+    travel = unit(r.theta + kPi);
+  }
+  double face = angle_of(-travel);
+  // Stand so that the ball meets the dribbler: the centre behind the contact point.
+  Vec2 stand = at + travel * p.center_to_front;
   c.motion = move_to(r, stand, face, obstacles, p);
   c.dribbler = p.dribbler;
+  return c;
+}
+
+SkillCommand redirect(const Robot& r, const BallTrajectory& ball, const Vec2& target, double speed,
+                      const std::vector<Obstacle>& obstacles, const SkillParams& p) {
+  SkillCommand c;
+  Vec2 at, travel;
+  if (!meet_point(r, ball, p, 0.1, &at, &travel)) return receive(r, ball, obstacles, p);
+  double face = angle_of(target - at);
+  // The kicker (front centre) on the ball path, facing the target.
+  Vec2 stand = at - unit(face) * p.center_to_front;
+  c.motion = move_to(r, stand, face, obstacles, p);
+  // Armed only once nearly aimed: a ball arriving early is received, not kicked astray.
+  if (std::abs(wrap_angle(face - r.theta)) < 3 * p.aim_tolerance) {
+    c.kick = KickType::kFlat;
+    c.kick_speed = kicker_speed_for(r.vel, r.theta, 0.0, speed);
+  } else {
+    c.dribbler = p.dribbler;
+  }
   return c;
 }
 
@@ -80,9 +158,21 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
                        const std::vector<Obstacle>& obstacles, const SkillParams& p) {
   SkillCommand c;
   double h = aim_heading(ball, target);
+  const double elevation = type == KickType::kChip ? p.chip_elevation : 0.0;
+  if (p.turn_with_ball && ball_on_dribbler(r, ball)) {
+    // Received: turn on the spot keeping the ball, fire once aimed.
+    double err = wrap_angle(h - r.theta);
+    c.motion.vel = Vec2::Zero();
+    c.motion.angular = std::clamp(p.angular_gain * 1.5 * err, -p.turn_rate, p.turn_rate);
+    c.dribbler = 1.0;
+    if (std::abs(err) <= p.aim_tolerance) {
+      c.kick = type;
+      c.kick_speed = kicker_speed_for(r.vel, r.theta, elevation, speed);
+    }
+    return c;
+  }
   Vec2 back = unit(h + kPi);
   Vec2 approach = ball + back * p.approach;
-  Vec2 contact = ball + back * p.behind_ball;
   Vec2 rel = r.pos - ball;
   double behind = rel.dot(-unit(h));  // > 0: the robot is behind the ball w.r.t. the kick
   double lateral = std::abs(rel.dot(Vec2(-std::sin(h), std::cos(h))));
@@ -94,9 +184,9 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
     c.motion = move_to(r, ball + unit(h) * 0.05, h, {}, slow);
     if (aim_err <= p.aim_tolerance) {
       c.kick = type;
-      c.kick_speed = speed;
+      // The ball leaves with the robot's velocity added: command the difference.
+      c.kick_speed = kicker_speed_for(r.vel, r.theta, elevation, speed);
     }
-    (void)contact;
     return c;
   }
   // Otherwise go round to the approach point (the ball itself is an obstacle on the way).

@@ -22,6 +22,11 @@ struct SkillParams {
   double approach = 0.25;      // [m] approach point behind the ball before the final push
   double aim_tolerance = 0.05; // [rad] fire only when aimed this well
   double dribbler = 0.5;       // 0..1 while receiving or carrying
+  double turn_rate = 6.0;      // [rad/s] turning on the spot with the ball on the dribbler
+  bool turn_with_ball = true;  // kick_ball may turn with a received ball (never for the place
+                               // kicker: moving the ball before the kick would be a double touch)
+  double center_to_front = 0.0965;  // [m] robot centre to the ball centre at the kicker (front + ball radius)
+  double chip_elevation = 0.7853981633974483;  // [rad] the kicker's chip angle
 };
 
 struct Obstacle {
@@ -51,15 +56,36 @@ Vec2 avoid_obstacles(const Vec2& from, const Vec2& to, const std::vector<Obstacl
 Motion move_to(const Robot& r, const Vec2& target, double heading, const std::vector<Obstacle>& obstacles,
                const SkillParams& p);
 
-// Intercept a moving ball (earliest reachable point of its trajectory, lib/model) and face it.
-// Falls back to the ball's stop point when no interception is possible.
+
+// Receive on the dribbler: the first point of the ball path the robot can reach AT REST
+// (bang-bang to rest + receive_margin before the ball), facing the ball, so the ball meets
+// a still dribbler (a robot running into the ball bounces it off: relative speed above the
+// capture limit). Falls back to the earliest interception (passing through) if no point can
+// be reached at rest, and to the ball's stop point if none at all.
 SkillCommand receive(const Robot& r, const BallTrajectory& ball, const std::vector<Obstacle>& obstacles,
-                     const SkillParams& p);
+                     const SkillParams& p, double receive_margin = 0.1);
+
+// One-touch redirect: stand on the ball path (the same point as receive) facing `target`,
+// kicker armed, so that the arriving ball is kicked on at once towards `target` (the kick
+// direction is the robot's heading whatever the ball's incoming direction).
+SkillCommand redirect(const Robot& r, const BallTrajectory& ball, const Vec2& target, double speed,
+                      const std::vector<Obstacle>& obstacles, const SkillParams& p);
 
 // Kick (flat or chip) the ball at `ball` towards `target` with `speed`: approach from behind,
-// align, then push through and fire only when aimed within aim_tolerance.
+// align, then push through and fire only when aimed within aim_tolerance. If the ball is
+// already on the robot's dribbler (received), turn on the spot with the dribbler on and fire
+// once aimed. The commanded kicker speed is corrected for the robot's own velocity, so the
+// ball leaves at `speed` (3-D), which keeps it under the rule cap.
 SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, double speed, KickType type,
                        const std::vector<Obstacle>& obstacles, const SkillParams& p);
+
+// Kicker speed to command so that the ball leaves a robot moving at `robot_vel` with 3-D
+// speed `speed` in direction `heading` at elevation `elevation` (launch = robot velocity +
+// kicker impulse).
+double kicker_speed_for(const Vec2& robot_vel, double heading, double elevation, double speed);
+
+// The robot holds the ball on its dribbler (ball centre just in front of the flat front).
+bool ball_on_dribbler(const Robot& r, const Vec2& ball);
 
 // The heading that makes a ball kicked from `ball` pass through `target` (it is the straight
 // line for flat and chip kicks alike: chips are planar in the kick direction).

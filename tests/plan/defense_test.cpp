@@ -144,3 +144,36 @@ TEST(PlanDefense, AssignmentIsGreedyInPriorityOrder) {
 }
 
 }  // namespace
+
+// The case lib/eval reported (eval-to-plan.md #1): 2017 quarter-circle area plus the full
+// keep-out circle, ball within ~1.2 m of the defence area, blockers and a wall. Every ball on a
+// dense grid of that band must give legal positions (and return at all: a push out of the area
+// into the keep-out circle and back must not loop).
+TEST(PlanDefense, KeepOutNearThe2017DefenseAreaTerminatesLegally) {
+  RuleSet rules = RuleSet::rules_2017();
+  const Field& f = rules.field;
+  RuleChecker rc(rules);
+  DefenseSetup d;
+  d.blockers = {{0.61, 0.0}, {0.61, 0.339}, {0.61, -0.339}};
+  d.wall.count = 3;
+  d.marking.count = 1;
+  int checked = 0;
+  for (double x = -f.half_length() + 0.1; x < -f.half_length() + 2.6; x += 0.05)
+    for (double y = -f.half_width() + 0.1; y < f.half_width() - 0.1; y += 0.05) {
+      Vec2 ball(x, y);
+      if (f.in_defense_area(ball, -1, 0.0)) continue;
+      DefenseInput in = input(rules, ball, {{0, 0}, {-3.0, 1.0}});
+      in.keep_out = rules.defender_distance + f.max_robot_radius;
+      auto pos = defense_positions(d, in, rules.robots_per_team);
+      ASSERT_EQ(static_cast<int>(pos.size()), rules.robots_per_team);
+      for (const auto& p : pos) {
+        Violation v = rc.defender_point(p.pos, ball, p.role == DefenseRole::kGoalie);
+        // The goalie may stand in its area, also when the ball is next to it; nobody else may.
+        if (p.role != DefenseRole::kGoalie || v != Violation::kKeepOut)
+          ASSERT_EQ(v, Violation::kNone) << "ball " << ball.transpose() << " " << defense_role_name(p.role) << " at "
+                                         << p.pos.transpose() << ": " << violation_name(v);
+      }
+      ++checked;
+    }
+  EXPECT_GT(checked, 1000);
+}

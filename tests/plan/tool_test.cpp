@@ -104,7 +104,7 @@ TEST(PlanTool, SameInputSameSeedByteIdenticalOutput) {
   pos = 0;
   while ((pos = a.find("\"plan\":{", pos)) != std::string::npos) ++plans, ++pos;
   EXPECT_EQ(commands, 120u);
-  EXPECT_GE(plans, 2u);
+  EXPECT_GE(plans, 1u);  // the routine stays locked during STOP: one record unless it changes
   EXPECT_NE(a.find("\"routine\":\"corner-"), std::string::npos);
   // Binary output of the same run decodes to the same number of envelopes.
   ASSERT_EQ(sh(base + " --format pb -o " + dir + "/c.pb"), 0);
