@@ -105,6 +105,8 @@ rss_small=$(rss_kb "$tool" cut "$tmp/small.log" -o "$tmp/copy-small.log.gz" --gz
 rss_info=$(rss_kb "$tool" info "$log")
 "$tool" index "$log" 2>/dev/null
 seek=$(compare "$runs" indexed "$tool" cut "$log" --from "$from" -o "$tmp/seek.log")
+# The index's offsets are held in memory (8 bytes per record: 12 MiB for this log).
+rss_idx=$(rss_kb "$tool" cut "$log" --from "$from" -o "$tmp/seek.log")
 cmp -s "$tmp/seek.log" "$tmp/out.log" && same=yes || same=NO
 
 # Bar 1 is about throughput (bytes per second), and both read the same bytes, so
@@ -117,7 +119,7 @@ c_zcat=$(field zcat 5 "$gz"); c_gz=$(field cutgz 5 "$gz")
 ratio_raw=$(ratio "$t_cat" "$t_cut"); cpu_raw=$(ratio "$c_cat" "$c_cut")
 ratio_gz=$(ratio "$t_gz" "$t_zcat"); cpu_gz=$(ratio "$c_gz" "$c_zcat")
 pass() { awk -v v="$1" -v b="$2" -v op="$3" 'BEGIN { ok = op == ">=" ? v >= b : v <= b; print ok ? "PASS" : "FAIL" }'; }
-max_rss=$(printf '%s\n' "$rss_raw" "$rss_gz" "$rss_cmd" "$rss_all" "$rss_small" "$rss_info" | sort -n | tail -1)
+max_rss=$(printf '%s\n' "$rss_raw" "$rss_gz" "$rss_cmd" "$rss_all" "$rss_small" "$rss_info" "$rss_idx" | sort -n | tail -1)
 echo "(medians of $runs alternating runs; wall = elapsed, CPU = user + sys)"
 echo "bar 1  raw cut throughput / cat throughput = cat time / cut time:" \
      "wall $t_cat s / $t_cut s = $ratio_raw (>= 0.8: $(pass "$ratio_raw" 0.8 '>='));" \
@@ -126,7 +128,7 @@ echo "bar 2  gz cut time / zcat time:" \
      "wall $t_gz s / $t_zcat s = $ratio_gz (<= 1.1: $(pass "$ratio_gz" 1.1 '<='));" \
      "CPU $c_gz s / $c_zcat s = $cpu_gz (<= 1.1: $(pass "$cpu_gz" 1.1 '<='))"
 echo "bar 3  peak RSS [KiB]: raw $rss_raw, gz $rss_gz, --before 60s $rss_cmd, full copy to gz $rss_all" \
-     "(100 MB input: $rss_small), info $rss_info; max $max_rss (<= 65536: $(pass "$max_rss" 65536 '<='))"
+     "(100 MB input: $rss_small), info $rss_info, indexed cut $rss_idx; max $max_rss (<= 65536: $(pass "$max_rss" 65536 '<='))"
 echo "info   indexed --from cut: wall $(field indexed 3 "$seek") s, CPU $(field indexed 5 "$seek") s" \
      "(same bytes as the unindexed cut: $same); --command cut (30% written): wall $(field command 3 "$cmdcut") s," \
      "CPU $(field command 5 "$cmdcut") s"

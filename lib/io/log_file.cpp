@@ -363,7 +363,7 @@ void pread_full(int fd, char* p, std::size_t n, std::uint64_t off, const std::st
 }
 }  // namespace
 
-std::optional<std::vector<std::uint64_t>> read_index(const std::string& path) {
+std::optional<std::vector<std::uint64_t>> read_index(const std::string& path, std::uint64_t max_entries) {
   Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
   if (f.fd < 0) throw Error("cannot open for reading: " + std::string(std::strerror(errno)), path);
   struct stat st {};
@@ -392,6 +392,10 @@ std::optional<std::vector<std::uint64_t>> read_index(const std::string& path) {
   std::uint64_t n = (len - kRecordHeaderSize - kIndexTail) / 8;
   // Every record takes at least 16 bytes: a larger count is a lie, not allocated.
   if (n > (start - kLogHeaderSize) / kRecordHeaderSize) throw bad("more entries than the file can hold");
+  if (n > max_entries)
+    throw DataError("the log index has " + std::to_string(n) + " entries, more than the " +
+                        std::to_string(max_entries) + " this reader holds in memory",
+                    path + ": offset " + std::to_string(start));
   std::vector<std::uint64_t> offsets;
   offsets.reserve(static_cast<std::size_t>(n));
   std::vector<char> chunk(64 * 1024);

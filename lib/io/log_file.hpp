@@ -165,8 +165,11 @@ class LogWriter {
 std::string encode_index(const std::vector<std::uint64_t>& offsets);
 
 // Reads the index at the end of an uncompressed log. nullopt when the file has
-// none; DataError when the tail claims an index that is inconsistent.
-std::optional<std::vector<std::uint64_t>> read_index(const std::string& path);
+// none; DataError when the tail claims an index that is inconsistent, or one of
+// more than max_entries offsets (8 bytes each in memory: a caller with a memory
+// bound says so, and reads without the index).
+std::optional<std::vector<std::uint64_t>> read_index(const std::string& path,
+                                                     std::uint64_t max_entries = UINT64_MAX);
 
 // Scans an uncompressed log and appends an index. Throws Error when the file is
 // compressed, already indexed, or damaged (an index over damage would lie).

@@ -348,7 +348,7 @@ CutResult run_cut(const CutRequest& req) {
       if (!r || !r->seekable() || in->path() == "-") continue;
       std::optional<std::vector<std::uint64_t>> offs;
       try {
-        offs = read_index(in->path());
+        offs = read_index(in->path(), req.max_index_entries);
       } catch (const DataError& e) {
         warn(std::string(e.what()) + "; reading without it", e.where());
       }

@@ -27,6 +27,9 @@ struct CutRequest {
   std::optional<OutputFormat> format;   // overrides the name; default for "-": the first input's kind
   CutOptions cut;                       // the filters (cut.split: one numbered file per segment)
   bool use_index = true;                // seek to --from with an input's type-6 index
+  // Index offsets held for seeking, at most (8 bytes each: 16 MiB, within the memory
+  // bar; a log with more records, ~2.4 GB and up, is read without its index).
+  std::uint64_t max_index_entries = 2u << 20;
   bool write_index = false;             // append an index to uncompressed log outputs
   int gzip_level = 6;                   // for .gz outputs
   bool progress = true;                 // progress on a terminal (lib/core/progress.hpp)

@@ -207,6 +207,28 @@ TEST_F(LogcutRun, SeekingWithTheIndexGivesTheSameCut) {
   }
 }
 
+// Memory stays bounded with an index too: one with more offsets than the request
+// holds is not loaded, and the cut reads the whole log instead (same output).
+TEST_F(LogcutRun, IndexLargerThanTheBoundIsNotLoaded) {
+  write_log(path("m.log"), match(4));
+  const std::uint64_t n = run_index(path("m.log"));
+  ASSERT_GT(n, 100u);
+  EXPECT_THROW(read_index(path("m.log"), n - 1), DataError);
+  ASSERT_TRUE(read_index(path("m.log"), n));
+  auto req = request({path("m.log")}, path("seek.log"));
+  req.cut.from = parse_time_spec("+3s");
+  auto seeked = run_cut(req);
+  EXPECT_EQ(seeked.seeked.size(), 1u);
+  auto capped_req = req;
+  capped_req.output = path("capped.log");
+  capped_req.max_index_entries = n - 1;
+  auto capped = run_cut(capped_req);
+  EXPECT_TRUE(capped.seeked.empty());
+  EXPECT_EQ(capped.damage, 0u);
+  EXPECT_EQ(slurp(capped_req.output), slurp(req.output));
+  EXPECT_GT(read_all(req.output).size(), 1u);
+}
+
 TEST_F(LogcutRun, NonLogInputIsReportedAndSkipped) {
   write_log(path("m.log"), match(2));
   spit(path("notes.log"), "this is not a log file at all\n");
