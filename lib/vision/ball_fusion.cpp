@@ -145,7 +145,9 @@ void BallFusion::refit_kick() {
       const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
       fs = fit_flat_kick_best(sub, k.t0, p0, v0, model_, p_.flat);
     }
-    const bool comparable = c.ok && fs.ok && fs.n == c.n && c.n * 2 > 5;
+    // The chip fit may have cut its samples at a fitted touchdown: with fewer than
+    // chip_min_samples left the test has too few degrees of freedom to mean anything.
+    const bool comparable = c.ok && fs.ok && fs.n == c.n && c.n >= p_.chip_min_samples && c.n * 2 > 5;
     if (comparable) {
       const double ss_c = c.rms * c.rms * c.n, ss_f = fs.rms * fs.rms * fs.n;
       F = (ss_f - ss_c) / std::max(ss_c / (2 * c.n - 5), 1e-12);
