@@ -238,7 +238,8 @@ AttackerRunFactory make_full_chain_attackers(const BatchConfig& cfg, PlannerFact
     // `s` and `planners` (the routine book) are kept alive by the closures for the kick.
     run.control = [chain, s, planners](const sim::World& w, const sim::RefereeModel& ref, sim::TeamColor,
                                        sim::TeamCommands& out) { chain->control(w, ref, out); };
-    run.observe = [chain](const sim::World& w) { chain->observe(w); };
+    // The primitive routine has no vision input: no camera frames are made for it.
+    if (k.policy->kind != Policy::Kind::kPrimitive) run.observe = [chain](const sim::World& w) { chain->observe(w); };
     return run;
   };
 }

@@ -15,8 +15,9 @@
 //
 // The opponent (model_defender) keeps reading the truth: it stands for the other
 // team's own perception. The primitive policy is lib/sim's scripted attacker, which
-// has no vision input: it reads the truth, and only its commands (converted to the
-// robot frame with the true orientation, as the robot's own gyro would) pass the radio.
+// has no vision input: it reads the truth (no camera frames are made for it), and only
+// its commands (converted to the robot frame with the true orientation, as the robot's
+// own gyro would) pass the radio.
 //
 // Seeds: the camera model's noise derives from the kick seed, so every kick is a
 // pure function of (run seed, opponent, policy, index): identical for any thread
