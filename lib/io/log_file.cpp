@@ -419,7 +419,7 @@ std::optional<std::vector<std::uint64_t>> read_index(const std::string& path, st
   return offsets;
 }
 
-std::uint64_t append_index(const std::string& path) {
+std::uint64_t append_index(const std::string& path, std::size_t max_record) {
   {
     auto probe = open_file(path);
     char head[2];
@@ -436,8 +436,17 @@ std::uint64_t append_index(const std::string& path) {
   std::uint64_t end = 0;
   {
     LogReader r(path, ro);
-    LogRecord rec;
-    while (r.next(rec)) offsets.push_back(rec.offset);
+    LogRecordView rec;
+    // The limit is checked as the offsets come: memory stays within the cap too.
+    const std::size_t max_entries = max_record > kIndexTail ? (max_record - kIndexTail) / 8 : 0;
+    while (r.next_view(rec)) {
+      if (offsets.size() == max_entries)
+        throw Error("cannot index more than " + std::to_string(max_entries) +
+                        " records: the index record would exceed the " + std::to_string(max_record) +
+                        "-byte record cap that readers apply",
+                    path);
+      offsets.push_back(rec.offset);
+    }
     end = r.offset();
   }
   if (!first_damage.empty()) throw Error("cannot index a damaged log: " + first_damage, path);

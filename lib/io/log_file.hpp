@@ -174,7 +174,9 @@ std::optional<std::vector<std::uint64_t>> read_index(const std::string& path,
 // Scans an uncompressed log and appends an index. Throws Error when the file is
 // compressed, already indexed, or damaged (an index over damage would lie).
 // Returns the number of records indexed.
-std::uint64_t append_index(const std::string& path);
+// Also refused: an index record larger than max_record (a log of more than
+// ~2 Mi records with the default cap), which readers would take for damage.
+std::uint64_t append_index(const std::string& path, std::size_t max_record = kDefaultMaxRecord);
 
 // Big-endian helpers (the container's byte order). Inline: called three times per record.
 inline void put_be64(char* p, std::uint64_t v) {

@@ -229,6 +229,17 @@ TEST_F(LogcutRun, IndexLargerThanTheBoundIsNotLoaded) {
   EXPECT_GT(read_all(req.output).size(), 1u);
 }
 
+// An index that readers would refuse as an oversized record is never written.
+TEST_F(LogcutRun, IndexBeyondTheRecordCapIsRefused) {
+  write_log(path("m.log"), match(1));
+  const std::string before = slurp(path("m.log"));
+  const std::size_t records = read_all(path("m.log")).size();
+  const std::size_t fits = records * 8 + 15;  // the index payload of this log
+  EXPECT_THROW(append_index(path("m.log"), fits - 1), Error);
+  EXPECT_EQ(slurp(path("m.log")), before);  // untouched
+  EXPECT_EQ(append_index(path("m.log"), fits), records);
+}
+
 TEST_F(LogcutRun, NonLogInputIsReportedAndSkipped) {
   write_log(path("m.log"), match(2));
   spit(path("notes.log"), "this is not a log file at all\n");
