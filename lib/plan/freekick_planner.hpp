@@ -17,10 +17,11 @@ struct PlannerOptions {
   std::uint64_t max_nodes = 0;   // anytime budget in search nodes (deterministic); 0 = none
   double max_seconds = 0;        // [s] wall-time budget from the start of decide() (not
                                  // deterministic); 0 = none. See decide_within().
-  double stop_reserve = 50e-6;   // [s] a timed search stops this long before the deadline (at most
+  double stop_reserve = 100e-6;  // [s] a timed search stops this long before the deadline (at most
                                  // a tenth of the budget): a domain call between two clock checks
-                                 // (races, the shot heuristic) takes up to ~30 us, stopping and
-                                 // building the decision ~5 us (p50); bench BM_Anytime
+                                 // (races, the shot heuristic) takes up to ~80 us with the
+                                 // one-touch options, stopping and building the decision ~10 us
+                                 // (p50); 50 us gave wall p99 1.03 ms at 1 ms; bench BM_Anytime
   int alternatives = 5;          // top-k routines reported
 };
 
