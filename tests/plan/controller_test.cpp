@@ -45,15 +45,7 @@ struct Sim {
     ref.set_command_counter(1);
     ref.set_command_timestamp(static_cast<std::uint64_t>(t * 1e6));
     ref.set_blue_team_on_positive_half(blue_positive);
-    for (auto* ti : {ref.mutable_blue(), ref.mutable_yellow()}) {
-      ti->set_name("x");
-      ti->set_score(0);
-      ti->set_red_cards(0);
-      ti->set_yellow_cards(0);
-      ti->set_timeouts(0);
-      ti->set_timeout_time(0);
-      ti->set_goalkeeper(0);
-    }
+    fk_test::fill_team_infos(ref, "x");
   }
   void command(Referee::Command c, Referee::Command next = Referee::HALT) {
     ref.set_command(c);

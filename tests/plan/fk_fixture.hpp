@@ -4,6 +4,7 @@
 
 #include "geom/rules.hpp"
 #include "plan/freekick_planner.hpp"
+#include "ssl_gc_referee_message.pb.h"
 
 namespace fk_test {
 
@@ -42,6 +43,19 @@ inline sslkit::plan::FkState corner_state(const sslkit::Field& f) {
   s.place_kicker = 1;
   s.aim = sslkit::angle_of(sslkit::Vec2(hl - 1.5, 0) - s.ball);
   return s;
+}
+
+// Both teams' required TeamInfo fields (the message does not parse without them).
+inline void fill_team_infos(Referee& ref, const std::string& name) {
+  for (auto* ti : {ref.mutable_blue(), ref.mutable_yellow()}) {
+    ti->set_name(name);
+    ti->set_score(0);
+    ti->set_red_cards(0);
+    ti->set_yellow_cards(0);
+    ti->set_timeouts(0);
+    ti->set_timeout_time(0);
+    ti->set_goalkeeper(0);
+  }
 }
 
 }  // namespace fk_test

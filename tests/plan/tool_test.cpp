@@ -41,15 +41,7 @@ std::string write_input(const std::string& dir) {
   r->set_command_timestamp(1000000000ull);
   r->set_next_command(Referee::DIRECT_FREE_BLUE);
   r->set_blue_team_on_positive_half(false);
-  for (auto* ti : {r->mutable_blue(), r->mutable_yellow()}) {
-    ti->set_name("t");
-    ti->set_score(0);
-    ti->set_red_cards(0);
-    ti->set_yellow_cards(0);
-    ti->set_timeouts(0);
-    ti->set_timeout_time(0);
-    ti->set_goalkeeper(0);
-  }
+  fk_test::fill_team_infos(*r, "t");
   std::string path = dir + "/in.jsonl";
   std::ofstream out(path);
   out << envelope_to_json(ref) << "\n";
