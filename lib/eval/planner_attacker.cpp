@@ -61,9 +61,6 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     // per frame, so 1000 kicks fit in minutes; the live tool keeps its own.
     co.choice_nodes = 10000;
     co.refine_nodes = 250;
-    // lib/sim's kicked balls roll from the start (the kicker's front touches the ball as it
-    // leaves and its trajectory restarts as rolling), so the planner's ball model rolls too.
-    co.planner.race.ball.acc_slide = co.planner.race.ball.acc_roll;
     // Our robots' limits as lib/sim gives them (acceleration, braking, 3 m/s).
     co.planner.race.own = MotionLimits{3.0, 6.0, 3.0, 0.0};
     co.skills.limits = co.planner.race.own;

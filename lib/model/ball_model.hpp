@@ -88,6 +88,7 @@ class FlatBall {
   const Vec2& start_pos() const { return p0_; }
   const Vec2& dir() const { return dir_; }
   double start_speed() const { return s0_; }
+  double switch_speed() const { return s1_; }
 
  private:
   Vec2 p0_ = Vec2::Zero();

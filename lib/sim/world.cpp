@@ -58,6 +58,9 @@ inline bool at_rest(const SimRobot& r) {
 constexpr double kGapHorizon = 0.5;
 // [m] robot pairs with a gap below this are checked at every step, the rest less often.
 constexpr double kNearGap = 0.03;
+// [m/s] A ball moving away from a robot's front faster than this is leaving it (kicked or
+// pushed off) and cannot be captured by that robot's dribbler.
+constexpr double kSeparatingSpeed = 0.05;
 
 struct Segment {
   Vec2 a, b;
@@ -739,7 +742,11 @@ void World::ball_robot_contacts() {
     Vec2 vr = vb - v_point;
     double vn = vr.dot(n);
     ball_.pos.head<2>() = b + n * depth;
-    if (front && r.cmd.dribbler > 0 && vr.norm() < s.capture_speed && ball_.pos.z() < 0.05) {
+    // A ball leaving the front (vn > 0: just kicked, or pushed off) is not caught again; only
+    // one arriving or resting against it is (else a kick below capture_speed would be caught
+    // by its own kicker's dribbler in the step it was kicked).
+    if (front && r.cmd.dribbler > 0 && vr.norm() < s.capture_speed && vn < kSeparatingSpeed &&
+        ball_.pos.z() < 0.05) {
       ball_.held_by = i;
       r.dribbling = true;
       Vec2 p = r.ball_hold_point(br);
@@ -764,7 +771,15 @@ void World::ball_robot_contacts() {
       max_z_since_touch_ = ball_.pos.z();
       emit(EventType::kTouch, i);
     } else {
-      restart_trajectory(false, false);  // moved out of the body; keeps its velocity
+      // Moved out of the body while separating (a kicked ball leaving the kicker's front):
+      // keeps its velocity and its phase, so a kick still slides before it rolls.
+      if (!traj_.is_chip() && t_ - traj_t0_ < traj_.flat().switch_time()) {
+        traj_ = BallTrajectory(FlatBall(ball_.pos.head<2>(), ball_.vel.head<2>(),
+                                        traj_.flat().switch_speed(), cfg_.ball));
+        traj_t0_ = t_;
+      } else {
+        restart_trajectory(false, false);
+      }
     }
   }
 }

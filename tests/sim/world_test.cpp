@@ -104,6 +104,52 @@ TEST(SimWorld, FlatKickAtTheCapAndChipTouchdown) {
   EXPECT_NEAR(w2.ball().pos.x() - x0, expect, 0.01);
 }
 
+// A ball kicked by a robot still touches the kicker's front as it leaves; being pushed
+// out of the body must not restart it as rolling (it slides first, like any kick).
+TEST(SimWorld, BallKickedByARobotSlidesBeforeItRolls) {
+  // Headings whose hold point is not exact in floating point: the ball released there may sit a
+  // rounding error inside the kicker's front.
+  for (double heading : {0.0, 0.3, 0.7, 1.1, 2.9, -1.9}) {
+  SCOPED_TRACE(heading);
+  World w(config_b());
+  const Vec2 dir(std::cos(heading), std::sin(heading));
+  const Vec2 start = Vec2(-1.234, 0.567) - dir * 1.5;
+  int r = w.add_robot(TeamColor::kBlue, 1, start, heading);
+  const RobotSpec& s = w.config().robot_blue;
+  Vec2 b = start + dir * (s.center_to_dribbler + w.field().ball_radius + 0.02);
+  w.teleport_ball({b.x(), b.y(), 0});
+  // Kicked off the dribbler, as every pass and shot in a match is.
+  SimCommand c = SimCommand::local({0.3, 0}, 0);
+  c.dribbler = 1;
+  w.set_command(r, c);
+  w.step_for(0.5);
+  ASSERT_TRUE(w.robot(r).dribbling);
+  c = SimCommand::stop();
+  c.dribbler = 1;
+  c.kick_speed = 4.0;
+  w.set_command(r, c);
+  bool kicked = false;
+  for (int i = 0; i < 5 && !kicked; ++i) {
+    w.step();
+    for (auto& e : w.events()) kicked |= e.type == EventType::kKick;
+  }
+  ASSERT_TRUE(kicked);
+  const double kick_speed = w.ball().vel.norm();  // the kicker's 4 m/s plus the robot's own
+  w.set_command(r, SimCommand::stop());
+  w.step_for(0.05);  // clear of the robot
+  double v0 = w.ball().vel.norm();
+  w.step_for(0.2);
+  double dec = (v0 - w.ball().vel.norm()) / 0.2;
+  EXPECT_NEAR(dec, -w.config().ball.acc_slide, 0.05);
+  // Rolling starts at k_switch x the kick speed, then decelerates with acc_roll.
+  w.step_for(0.4);  // past the switch (~0.5 s after the kick), still inside the field
+  double v1 = w.ball().vel.norm();
+  EXPECT_LT(v1, w.config().ball.k_switch * kick_speed);
+  w.step_for(0.3);
+  EXPECT_NEAR((v1 - w.ball().vel.norm()) / 0.3, -w.config().ball.acc_roll, 0.01);
+  }
+}
+
 TEST(SimWorld, DribblerCapturesAndCarriesTheBall) {
   World w(config_b());
   int r = w.add_robot(TeamColor::kYellow, 2, {0, 0}, 0);
