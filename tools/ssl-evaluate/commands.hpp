@@ -18,5 +18,6 @@ Command add_vision(CLI::App& parent);    // score fusion output against truth (v
 Command add_fit(CLI::App& parent);       // defence models from logs (evaluation issue)
 Command add_run(CLI::App& parent);       // batch free-kick evaluation (evaluation issue)
 Command add_merge(CLI::App& parent);     // merge --shard reports (evaluation issue)
+Command add_learn_initial(CLI::App& parent);  // per-opponent initial actions (evaluation issue)
 
 }  // namespace sslkit::evaluate

@@ -9,7 +9,8 @@ constexpr const char* kExamples =
     "  ssl-evaluate generate --scenario free-kick --seed 7 -o kick.log.gz --truth kick.truth.jsonl\n"
     "  ssl-evaluate serve --realtime\n"
     "  ssl-evaluate vision world.jsonl kick.truth.jsonl\n"
-    "  ssl-evaluate run --kicks 200 --seed 7 --json report.json\n";
+    "  ssl-evaluate run --kicks 200 --seed 7 --json report.json\n"
+    "  ssl-evaluate learn-initial --fast --kicks 200 --seed 1 -o learned/\n";
 }
 
 int main(int argc, char** argv) {
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   app.require_subcommand(1);
   std::vector<Command> commands = {add_generate(app), add_serve(app), add_vision(app),
-                                   add_fit(app),      add_run(app),   add_merge(app)};
+                                   add_fit(app),      add_run(app),   add_merge(app),
+                                   add_learn_initial(app)};
   return tool.run([&] {
     for (auto& c : commands)
       if (c.app->parsed()) return c.run();
