@@ -11,12 +11,13 @@ struct Solve {
   bool ok = false;
   Eigen::Matrix<double, 5, 1> th;
   double rms = 0;
+  double cost = 0;
   int n = 0;
 };
 
 // One linear solve for a fixed kick time; then the true projection error.
 Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraPositions& cams,
-               const BallParams& model, double rest_h, double t_end) {
+               const BallParams& model, double rest_h, double t_end, const KickPrior* prior) {
   Solve r;
   const double G = model.gravity;
   Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
@@ -37,6 +38,15 @@ Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraP
     ++used;
   }
   if (used < 4) return r;
+  if (prior) {
+    // The prior rows are linear: w * n^T (p0 - p0_prior) and w * n^T (v_xy - base_vel).
+    const Eigen::Vector2d nl = prior->normal();
+    const double wl = prior->w_lateral() * prior->w_lateral(), wd = prior->w_dir() * prior->w_dir();
+    A.block<2, 2>(0, 0) += wl * nl * nl.transpose();
+    b.segment<2>(0) += wl * nl * nl.dot(prior->p0);
+    A.block<2, 2>(2, 2) += wd * nl * nl.transpose();
+    b.segment<2>(2) += wd * nl * nl.dot(prior->base_vel);
+  }
   r.th = A.ldlt().solve(b);
   if (!r.th.allFinite()) return r;
   // True ground-projection residual of the fitted parabola.
@@ -50,14 +60,16 @@ Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraP
   }
   r.n = used;
   r.rms = std::sqrt(ss / used);
-  r.ok = std::isfinite(r.rms);
+  r.cost = ss + (prior ? prior->penalty(Vec2(r.th(0), r.th(1)), Vec2(r.th(2), r.th(3))) : 0.0);
+  r.ok = std::isfinite(r.cost);
   return r;
 }
 
 }  // namespace
 
 ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const CameraPositions& cams,
-                 const BallParams& model, const ChipFitParams& p) {
+                 const BallParams& model, const ChipFitParams& p, const KickPrior* prior) {
+  if (prior && !prior->has_line) prior = nullptr;
   ChipFit f;
   const int n = std::min(static_cast<int>(s.size()), p.max_samples);
   if (n < 4) return f;
@@ -71,8 +83,8 @@ ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const Camera
     const int steps = static_cast<int>(std::round(p.t0_search / std::max(p.t0_step, 1e-4)));
     for (int k = -steps; k <= steps; ++k) {
       const double t0 = t0_guess + k * p.t0_step;
-      Solve r = solve_at(s, n, t0, cams, model, p.rest_height, t_end);
-      if (r.ok && (!pass_best.ok || r.rms < pass_best.rms)) pass_best = r, pass_t0 = t0;
+      Solve r = solve_at(s, n, t0, cams, model, p.rest_height, t_end, prior);
+      if (r.ok && (!pass_best.ok || r.cost < pass_best.cost)) pass_best = r, pass_t0 = t0;
     }
     if (!pass_best.ok) break;
     best = pass_best;
@@ -90,6 +102,7 @@ ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const Camera
   f.p0 = {best.th(0), best.th(1)};
   f.v0 = {best.th(2), best.th(3), best.th(4)};
   f.rms = best.rms;
+  f.cost = best.cost;
   f.n = best.n;
   f.t_end = best_t_end;
   if (f.v0.z() > 0) f.traj = ChipBall(f.p0, f.v0, model);
@@ -103,6 +116,37 @@ std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<Kic
   for (int i = 0; i < n; ++i)  // the same test as solve_at's
     if (s[i].t - f.t0 >= 0 && s[i].t <= f.t_end && cams.has(s[i].camera)) out.push_back(s[i]);
   return out;
+}
+
+ChipTest test_chip(const std::vector<KickSample>& s, double t0, const Vec2& flat_p0, const Vec2& flat_v0,
+                   const KickPrior& prior, double sigma, const CameraPositions& cams, const BallParams& model,
+                   const ChipFitParams& cp, const FlatKickParams& fp, const ChipTestParams& tp) {
+  ChipTest r;
+  KickPrior pr = prior;
+  if (pr.has_line) {
+    // The direction prior's scale: the kick speed relative to the kicker, from a
+    // flat fit without the prior (the data fix it well in either model).
+    const FlatKickFit f0 = fit_flat_kick(s, t0, flat_p0, flat_v0, model, fp, false);
+    if (f0.ok) pr.speed = (f0.v0 - pr.base_vel).norm();
+  }
+  pr.sigma_meas = std::max(sigma, tp.sigma_floor);
+  r.chip_fit = fit_chip(s, t0, cams, model, cp, &pr);
+  const ChipFit& c = r.chip_fit;
+  // The chip fit may have cut its samples at a fitted touchdown: with fewer than
+  // min_samples left the test has too few degrees of freedom to mean anything.
+  if (!c.ok || c.n < tp.min_samples) return r;
+  const std::vector<KickSample> sub = chip_fit_samples(c, s, cams, cp);
+  r.flat_fit = pr.has_line && tp.line_kicks_slide ? fit_flat_kick(sub, t0, flat_p0, flat_v0, model, fp, false, &pr)
+                                                   : fit_flat_kick_best(sub, t0, flat_p0, flat_v0, model, fp, &pr);
+  const FlatKickFit& f = r.flat_fit;
+  if (!f.ok || f.n != c.n) return r;
+  r.comparable = true;
+  r.llr = (f.cost - c.cost) / (pr.sigma_meas * pr.sigma_meas);
+  const double v_h = (c.v0.head<2>() - (pr.has_line ? pr.base_vel : Vec2::Zero())).norm();
+  const bool plausible = c.apex() >= tp.min_apex && c.v0.z() <= tp.max_vz &&
+                         c.v0.z() <= std::tan(tp.max_elevation) * v_h && c.rms <= tp.max_rms_sigmas * pr.sigma_meas;
+  r.chip = plausible && r.llr > tp.threshold;
+  return r;
 }
 
 }  // namespace sslkit::vision

@@ -11,6 +11,7 @@
 
 #include "model/ball_model.hpp"
 #include "vision/camera_geometry.hpp"
+#include "vision/flat_kick_estimator.hpp"
 #include "vision/kick_sample.hpp"
 
 namespace sslkit::vision {
@@ -28,19 +29,58 @@ struct ChipFit {
   Vec2 p0 = Vec2::Zero();     // kick position [m]
   Vec3 v0 = Vec3::Zero();     // initial velocity [m/s] (z up)
   double rms = 0;             // rms ground-projection error [m]
+  double cost = 0;            // sum of squared projection errors plus the prior's penalty [m^2]
   int n = 0;                  // samples used (of the first hop)
   double t_end = kInf;        // samples after this (the fitted first touchdown) were left out [s]
   ChipBall traj;              // time 0 = t0
   double apex() const { return v0.z() > 0 ? v0.z() * v0.z() / (2 * kGravity) : 0.0; }
 };
 
-// Samples whose camera has no known position are skipped.
+// Samples whose camera has no known position are skipped. `prior` (optional): the
+// kick line's penalty is part of the cost (and of the linear solve).
 ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const CameraPositions& cams,
-                 const BallParams& model, const ChipFitParams& p = {});
+                 const BallParams& model, const ChipFitParams& p = {}, const KickPrior* prior = nullptr);
 
 // Exactly the samples a fit used (after its kick time, before its touchdown, camera
 // known), so a competing model can be fitted to the same data for a fair comparison.
 std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<KickSample>& s,
                                          const CameraPositions& cams, const ChipFitParams& p = {});
+
+// Chip or flat? A likelihood-ratio test of the camera-ray chip model against the
+// flat model (two-phase or rolling, the better), both fitted to the same samples
+// with the same kick prior. With Gaussian noise of known sigma, the statistic
+//   llr = (cost_flat - cost_chip) / sigma^2
+// is -2 log of the likelihood ratio; for a flat ball it is ~chi^2 with one degree
+// of freedom (the height), so a fixed threshold is a fixed false-chip rate.
+struct ChipTestParams {
+  int min_samples = 5;          // chip-fit samples before the test is made [1]
+  double min_apex = 0.1;        // a chip fit lower than this is a flat kick [m]
+  // A chip fit must explain the data down to the noise: rms <= this x sigma. If
+  // it does not (wrong detections in the kick, a touch), neither model holds and
+  // their likelihood ratio means nothing.
+  double max_rms_sigmas = 3.0;  // [1]
+  double max_vz = 7.0;          // faster upwards than any kicker: no chip [m/s]
+  double max_elevation = 1.05;  // steeper than a chip kicker (60 deg, TIGERs' limit): no chip [rad]
+  double threshold = 15;        // llr above which it is a chip [1]
+  double sigma_floor = 0.001;   // the noise sigma used is at least this [m]
+  // A ball kicked from the kicker's mouth is hit at its centre height and slides
+  // first: with a kicker's line the flat model is the two-phase one only (the
+  // rolling-from-start variant could mimic a chip's rising apparent speed).
+  bool line_kicks_slide = true;
+};
+
+struct ChipTest {
+  bool comparable = false;      // both fits made, on the same samples, enough of them
+  bool chip = false;
+  double llr = 0;               // see above [1]
+  ChipFit chip_fit;
+  FlatKickFit flat_fit;         // on the chip fit's samples
+};
+
+// `flat_p0`/`flat_v0`: the flat fit's start (the current flat kick estimate);
+// `sigma`: the ball's measurement noise (std. dev.) [m].
+ChipTest test_chip(const std::vector<KickSample>& s, double t0, const Vec2& flat_p0, const Vec2& flat_v0,
+                   const KickPrior& prior, double sigma, const CameraPositions& cams, const BallParams& model,
+                   const ChipFitParams& cp, const FlatKickParams& fp, const ChipTestParams& tp);
 
 }  // namespace sslkit::vision

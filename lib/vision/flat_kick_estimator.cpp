@@ -19,10 +19,18 @@ double sum_sq(const std::vector<KickSample>& s, int n, double t0, const Vec2& p0
   return ss;
 }
 
+double cost_of(const std::vector<KickSample>& s, int n, double t0, const Eigen::Vector4d& th, const BallParams& m,
+               bool rolling, const KickPrior* prior) {
+  const double ss = sum_sq(s, n, t0, th.head<2>(), th.tail<2>(), m, rolling);
+  return prior ? ss + prior->penalty(th.head<2>(), th.tail<2>()) : ss;
+}
+
 }  // namespace
 
 FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec2& p0_guess,
-                          const Vec2& v0_guess, const BallParams& model, const FlatKickParams& p, bool rolling) {
+                          const Vec2& v0_guess, const BallParams& model, const FlatKickParams& p, bool rolling,
+                          const KickPrior* prior) {
+  if (prior && !prior->has_line) prior = nullptr;
   FlatKickFit f;
   const int n = std::min(static_cast<int>(s.size()), p.max_samples);
   f.t0 = t0;
@@ -30,7 +38,7 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
   f.v0 = v0_guess;
   if (n < 2 || !p0_guess.allFinite() || !v0_guess.allFinite()) return f;
   Eigen::Vector4d th(p0_guess.x(), p0_guess.y(), v0_guess.x(), v0_guess.y());
-  double cost = sum_sq(s, n, t0, th.head<2>(), th.tail<2>(), model, rolling);
+  double cost = cost_of(s, n, t0, th, model, rolling, prior);
   for (int it = 0; it < p.iterations; ++it) {
     // Numeric Jacobian: the model is piecewise quadratic, smooth except at the switch.
     Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
@@ -52,6 +60,16 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
       JtJ += J.transpose() * J;
       Jtr += J.transpose() * r;
     }
+    if (prior) {
+      // Both prior residuals are linear in the parameters: rows w * n^T on p0 and on v.
+      const Vec2 nn = prior->normal();
+      Eigen::Vector4d jl(nn.x(), nn.y(), 0, 0), jd(0, 0, nn.x(), nn.y());
+      jl *= prior->w_lateral();
+      jd *= prior->w_dir();
+      JtJ += jl * jl.transpose() + jd * jd.transpose();
+      Jtr -= jl * (prior->w_lateral() * nn.dot(th.head<2>() - prior->p0)) +
+             jd * (prior->w_dir() * nn.dot(th.tail<2>() - prior->base_vel));
+    }
     JtJ.diagonal() += Eigen::Vector4d::Constant(1e-9);
     const Eigen::Vector4d step = JtJ.ldlt().solve(Jtr);
     if (!step.allFinite()) break;
@@ -60,7 +78,7 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
     bool improved = false;
     for (int k = 0; k < 4; ++k, lambda *= 0.5) {
       const Eigen::Vector4d cand = th + lambda * step;
-      const double c2 = sum_sq(s, n, t0, cand.head<2>(), cand.tail<2>(), model, rolling);
+      const double c2 = cost_of(s, n, t0, cand, model, rolling, prior);
       if (c2 <= cost) {
         th = cand, cost = c2, improved = true;
         break;
@@ -71,20 +89,39 @@ FlatKickFit fit_flat_kick(const std::vector<KickSample>& s, double t0, const Vec
   f.p0 = th.head<2>();
   f.v0 = th.tail<2>();
   f.n = n;
-  f.rms = std::sqrt(cost / n);
+  f.cost = cost;
+  f.rms = std::sqrt(sum_sq(s, n, t0, f.p0, f.v0, model, rolling) / n);
   f.rolling = rolling;
   f.traj = make_ball(f.p0, f.v0, model, rolling);
   f.ok = th.allFinite() && std::isfinite(f.rms);
   return f;
 }
 
+KickPrior kicker_line(const KickPrior& tmpl, const KickerMouth& mouth, const Vec2& rest, const Vec2& robot_pos,
+                      double robot_heading, const Vec2& robot_vel, const Vec2& kick_vel) {
+  KickPrior k = tmpl;
+  k.has_line = false;
+  const Vec2 h(std::cos(robot_heading), std::sin(robot_heading));
+  const Vec2 d = rest - robot_pos;
+  const double x = d.dot(h), y = h.x() * d.y() - h.y() * d.x();
+  if (!rest.allFinite() || !robot_pos.allFinite() || !std::isfinite(robot_heading) || x < mouth.x_min ||
+      x > mouth.x_max || std::abs(y) > mouth.y_max)
+    return k;
+  k.has_line = true;
+  k.p0 = rest;
+  k.dir = h;
+  k.base_vel = robot_vel.allFinite() ? robot_vel : Vec2::Zero();
+  k.speed = kick_vel.allFinite() ? (kick_vel - k.base_vel).norm() : 0.0;
+  return k;
+}
+
 FlatKickFit fit_flat_kick_best(const std::vector<KickSample>& s, double t0, const Vec2& p0, const Vec2& v0,
-                               const BallParams& model, const FlatKickParams& p) {
-  FlatKickFit a = fit_flat_kick(s, t0, p0, v0, model, p, false);
-  FlatKickFit b = fit_flat_kick(s, t0, p0, v0, model, p, true);
+                               const BallParams& model, const FlatKickParams& p, const KickPrior* prior) {
+  FlatKickFit a = fit_flat_kick(s, t0, p0, v0, model, p, false, prior);
+  FlatKickFit b = fit_flat_kick(s, t0, p0, v0, model, p, true, prior);
   if (!b.ok) return a;
   if (!a.ok) return b;
-  return b.rms < a.rms ? b : a;
+  return b.cost < a.cost ? b : a;
 }
 
 }  // namespace sslkit::vision
