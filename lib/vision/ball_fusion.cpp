@@ -87,9 +87,26 @@ bool BallFusion::merged(double t, Vec2* pos, Vec2* vel, double* newest) const {
   return pos->allFinite() && vel->allFinite();
 }
 
-void BallFusion::start_kick(const KickEvent& e) {
+void BallFusion::start_kick(const KickEvent& e, const std::vector<FusedRobot>& robots) {
   Kick k;
   k.info.event = e;
+  // The kicked ball's detections before the detector confirmed the kick (in time
+  // order; the current one is added by the caller), and the resting ball before it.
+  const std::size_t nr = std::min(recent_n_, recent_.size());
+  Vec2 rest = Vec2::Constant(kInf);
+  double t_rest = e.t_kick;
+  for (std::size_t i = nr; i-- > 0;) {
+    const KickSample& x = recent_[(recent_n_ - 1 - i) % recent_.size()];
+    if (x.t < e.t_kick) rest = x.pos, t_rest = x.t;
+    else if (x.t < e.t_detect) k.samples.push_back(x);
+  }
+  k.prior = p_.kick_prior;
+  for (const auto& r : robots)
+    if (r.team == e.team && r.id == e.robot_id) {
+      const double dt = t_rest - r.state.t;  // the kicker where the ball rested
+      k.prior = kicker_line(p_.kick_prior, p_.kicker_mouth, rest, r.state.pos + r.state.vel * dt,
+                            r.state.orientation + r.state.omega * dt, r.state.vel, e.vel);
+    }
   k.info.t_start = e.t_kick;
   k.t0 = e.t_kick;
   k.info.pos = e.pos;
@@ -132,29 +149,13 @@ void BallFusion::refit_kick() {
       k.t0 = t_new;
     }
   }
-  if (!k.chip_final && n >= p_.chip_min_samples && cams_.count() > 0) {
-    ChipFit c = fit_chip(k.samples, k.t0, cams_, model_, p_.chip);
-    // Nested-model F test on exactly the samples the chip fit used (the flat fit
-    // is refitted to them): does the extra height parameter explain significantly
-    // more than noise? (Flat: 4 parameters, chip: 5; 2 coordinates per sample.)
-    double F = 0;
-    FlatKickFit fs;
-    if (c.ok && c.n * 2 > 5) {
-      const std::vector<KickSample> sub = chip_fit_samples(c, k.samples, cams_, p_.chip);
-      const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
-      const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
-      fs = fit_flat_kick_best(sub, k.t0, p0, v0, model_, p_.flat);
-    }
-    // The chip fit may have cut its samples at a fitted touchdown: with fewer than
-    // chip_min_samples left the test has too few degrees of freedom to mean anything.
-    const bool comparable = c.ok && fs.ok && fs.n == c.n && c.n >= p_.chip_min_samples && c.n * 2 > 5;
-    if (comparable) {
-      const double ss_c = c.rms * c.rms * c.n, ss_f = fs.rms * fs.rms * fs.n;
-      F = (ss_f - ss_c) / std::max(ss_c / (2 * c.n - 5), 1e-12);
-    }
-    const bool is_chip = comparable && c.apex() >= p_.chip_min_apex && c.rms < p_.chip_max_rms && F > p_.chip_f;
-    if (is_chip) {
-      k.chip = c;
+  if (!k.chip_final && n >= p_.chip_test.min_samples && cams_.count() > 0) {
+    const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
+    const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
+    const ChipTest ct = test_chip(k.samples, k.t0, p0, v0, k.prior, p_.tracker.sigma_pos, cams_, model_, p_.chip,
+                                  p_.flat, p_.chip_test);
+    if (ct.chip) {
+      k.chip = ct.chip_fit;
       if (!info.chip) ++s_.chips;
       info.chip = true;
     } else {
@@ -190,6 +191,7 @@ void BallFusion::refit_kick() {
 void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const std::vector<FusedRobot>& robots) {
   primary_seen_ = t;
   primary_raw_ = raw;
+  recent_[recent_n_++ % recent_.size()] = {t, raw, cam};
   attached_ = false;
   Vec2 mp, mv;
   double newest;
@@ -221,7 +223,7 @@ void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const 
   const bool flying = kick_ && kick_->info.chip && kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start);
   if (!flying) {
     if (auto ev = detector_.observe(cam, t, raw, robots)) {
-      start_kick(*ev);
+      start_kick(*ev, robots);
       kick_->samples.push_back({t, raw, cam});
     }
   }

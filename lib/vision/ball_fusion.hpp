@@ -10,6 +10,7 @@
 //    model and its apex is high enough;
 //  - a ball that vanishes next to a robot (dribbler, camera shadow) is kept
 //    attached to that robot for up to hidden_timeout (ER-Force keeps 10 s).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -42,10 +43,9 @@ struct BallFusionParams {
   double hidden_timeout = 10.0;    // an attached ball is kept this long [s]
   double robot_radius = 0.09;      // [m]
   double ball_radius = 0.0215;     // [m]
-  int chip_min_samples = 6;        // samples after the kick before chip vs flat is decided [1]
-  double chip_min_apex = 0.1;      // a chip fit lower than this is a flat kick [m]
-  double chip_f = 15.0;            // F statistic (chip vs flat fit) above which it is a chip [1]
-  double chip_max_rms = 0.05;      // a chip fit worse than this is no chip [m]
+  ChipTestParams chip_test;        // chip vs flat (chip_estimator.hpp)
+  KickPrior kick_prior;            // its sigmas; the kicker's line is filled in per kick
+  KickerMouth kicker_mouth;        // where the ball rests before a kick along the kicker's line
   int kick_settle_samples = 12;    // ... checked only after this many samples or once chip/flat is final [1]
   double kick_max_rms = 0.08;      // a kick fit worse than this ends the kick (touched, redirected) [m]
   double kick_max_age = 4.0;       // a kick is followed at most this long [s]
@@ -114,6 +114,7 @@ class BallFusion {
     std::vector<KickSample> samples;
     FlatKickFit flat;
     ChipFit chip;
+    KickPrior prior;    // the kicker's line at the kick
     bool chip_final = false;
     int off_count = 0;  // consecutive detections far from the fit
     double t0 = 0;      // current kick-time estimate [s]
@@ -122,7 +123,7 @@ class BallFusion {
   std::optional<Vec2> expected(double t, std::uint32_t camera) const;
   bool merged(double t, Vec2* pos, Vec2* vel, double* newest) const;
   void on_primary(std::uint32_t camera, double t, const Vec2& raw, const std::vector<FusedRobot>& robots);
-  void start_kick(const KickEvent& e);
+  void start_kick(const KickEvent& e, const std::vector<FusedRobot>& robots);
   void refit_kick();
   void end_kick();
   Vec2 decel_for(std::uint64_t uid, const Vec2& vel, double dt) const;
@@ -144,6 +145,10 @@ class BallFusion {
   TeamColor att_team_ = TeamColor::kYellow;
   std::uint32_t att_id_ = 0;
   Vec2 att_offset_ = Vec2::Zero();  // in the robot frame [m]
+  // The newest raw primary detections: the resting ball before a kick and the
+  // kicked ball's first detections, which come before the detector confirms it.
+  std::array<KickSample, 8> recent_{};
+  std::size_t recent_n_ = 0;
   KickDetector detector_;
   std::optional<Kick> kick_;
   BallFusionStats s_;
