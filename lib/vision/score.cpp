@@ -134,21 +134,47 @@ void VisionScorer::find_true_kicks() {
     const Truth& b = truth_[i];
     if (!a.has_ball || !b.has_ball) continue;
     const double va = a.ball_vel.norm(), vb = b.ball_vel.norm();
-    if (vb < va + 0.5) continue;
+    // A launch speeds the ball up; a deflection changes its velocity as much
+    // without speeding it up (a ball bouncing off a robot).
+    const bool launch = vb >= va + o_.kick_jump;
+    if (!launch && (b.ball_vel - a.ball_vel).norm() < o_.kick_jump) continue;
     // A kick comes from a robot: the ball was next to one.
     bool near = false;
-    for (const auto& r : a.robots) near = near || (r.pos - a.ball.head<2>()).norm() < 0.25;
+    for (const auto& r : a.robots) near = near || (r.pos - a.ball.head<2>()).norm() < o_.kick_robot_dist;
     if (!near) continue;
     const double dt = b.t - a.t;
     const Vec3 moved = b.ball - (a.ball + a.ball_vel * dt);
     const double dv = std::max((b.ball_vel - a.ball_vel).norm(), 0.1);
     const double tk = std::clamp(b.t - moved.norm() / dv, a.t, b.t);
-    if (!s_.kicks.empty() && tk - s_.kicks.back().t_true < 0.1) continue;  // one kick, several samples
+    // One kick, several samples; a launch right after a deflection is that launch.
+    bool replace = false;
+    if (!s_.kicks.empty() && tk - s_.kicks.back().t_true < 0.1) {
+      if (!(launch && s_.kicks.back().deflection)) continue;
+      replace = true;
+    }
     KickScore k;
     k.t_true = tk;
     k.speed = vb;
+    k.deflection = !launch;
+    // Which robot, and was it its kicker (ScoreOptions)? The launching robot is
+    // the one nearest the ball right after the jump.
+    const TruthRobot* who = nullptr;
+    double wd = 1e9;
+    for (const auto& r : b.robots)
+      if ((r.pos - b.ball.head<2>()).norm() < wd) wd = (r.pos - b.ball.head<2>()).norm(), who = &r;
+    k.collision = true;
+    if (who) {
+      k.robot = who->key;
+      const Vec2 h = unit(who->orient);
+      const Vec2 rel = b.ball.head<2>() - who->pos;
+      const Vec2 vrel = b.ball_vel.head<2>() - who->vel;
+      const double ahead = rel.dot(h), lateral = std::abs(rel.x() * h.y() - rel.y() * h.x());
+      const bool along = vrel.norm() > 1e-3 && std::abs(wrap_angle(angle_of(vrel) - who->orient)) <= o_.kicker_angle;
+      k.collision = !(along && ahead >= o_.kicker_ahead && lateral <= o_.kicker_lateral);
+    }
     k.chip = b.ball_vel.z() > 0.1 || b.ball.z() > 0.005;
     k.apex = k.chip ? b.ball_vel.z() * b.ball_vel.z() / (2 * kGravity) + b.ball.z() : 0.0;
+    if (replace) s_.kicks.pop_back(), true_kick_times_.pop_back();
     s_.kicks.push_back(k);
     true_kick_times_.push_back(tk);
   }
@@ -264,7 +290,7 @@ VisionScore VisionScorer::finish() {
   if (!kicks_found_) find_true_kicks();
   const double frame = 1.0 / o_.camera_rate;
   std::vector<bool> used(out_kicks_.size(), false);
-  std::vector<double> delays;
+  std::vector<double> delays, delays_kicker, delays_collision;
   for (auto& k : s_.kicks) {
     // The first output kick whose start matches this one.
     for (std::size_t i = 0; i < out_kicks_.size(); ++i) {
@@ -282,9 +308,18 @@ VisionScore VisionScorer::finish() {
       }
       break;
     }
+    if (k.deflection) {
+      if (k.speed >= o_.min_kick_speed) ++s_.deflection_counted, s_.deflection_detected += k.detected;
+      continue;  // not a kick: no recall bar, no chip classification
+    }
     if (k.speed >= o_.min_kick_speed) {
       ++s_.kicks_counted;
-      if (k.detected) ++s_.kicks_detected, delays.push_back(k.delay_frames);
+      ++(k.collision ? s_.collision_counted : s_.kicker_counted);
+      if (k.detected) {
+        ++s_.kicks_detected, delays.push_back(k.delay_frames);
+        ++(k.collision ? s_.collision_detected : s_.kicker_detected);
+        (k.collision ? delays_collision : delays_kicker).push_back(k.delay_frames);
+      }
     }
     if (k.chip && k.apex >= o_.chip_apex) {
       ++s_.chips_counted;
@@ -294,10 +329,35 @@ VisionScore VisionScorer::finish() {
       if (k.ever_chip) ++s_.flats_called_chip;
     }
   }
-  for (bool u : used) s_.false_kicks += !u;
+  for (std::size_t i = 0; i < out_kicks_.size(); ++i) {
+    if (used[i]) continue;
+    ++s_.false_kicks;
+    // What the truth did around it.
+    FalseKick f;
+    f.t_start = out_kicks_[i].t_start;
+    f.t_first = out_kicks_[i].t_first;
+    Truth tr;
+    double acc;
+    f.robot_dist = 1e9;
+    if (truth_at(f.t_start, &tr, &acc) && tr.has_ball)
+      for (const auto& r : tr.robots) f.robot_dist = std::min(f.robot_dist, (r.pos - tr.ball.head<2>()).norm());
+    if (truth_at(f.t_start - 0.05, &tr, &acc) && tr.has_ball) f.speed_before = tr.ball_vel.norm();
+    if (truth_at(f.t_start + 0.1, &tr, &acc) && tr.has_ball) f.speed_after = tr.ball_vel.norm();
+    auto it = std::lower_bound(truth_.begin(), truth_.end(), f.t_start - 0.05,
+                               [](const Truth& x, double v) { return x.t < v; });
+    for (; it != truth_.end() && it + 1 != truth_.end() && it->t < f.t_start + 0.1; ++it)
+      if (it->has_ball && (it + 1)->has_ball)
+        f.max_dv = std::max(f.max_dv, static_cast<double>((((it + 1)->ball_vel - it->ball_vel).norm())));
+    s_.false_kick_list.push_back(f);
+  }
   s_.kick_delay_median = quantile(delays, 0.5);
   s_.kick_delay_p95 = quantile(delays, 0.95);
-  s_.kick_recall = s_.kicks_counted ? static_cast<double>(s_.kicks_detected) / static_cast<double>(s_.kicks_counted) : 0;
+  auto ratio = [](std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  s_.kick_recall = ratio(s_.kicks_detected, s_.kicks_counted);
+  s_.kicker_recall = ratio(s_.kicker_detected, s_.kicker_counted);
+  s_.collision_recall = ratio(s_.collision_detected, s_.collision_counted);
+  s_.kicker_delay_median = quantile(delays_kicker, 0.5);
+  s_.collision_delay_median = quantile(delays_collision, 0.5);
   for (auto& [name, e] : s_.ball) e.finish(o_.catastrophic);
   s_.robot_pos.finish(o_.catastrophic);
   s_.robot_orient.finish(1e9);
@@ -353,6 +413,18 @@ std::string score_table(const VisionScore& s) {
                 100 * s.kick_recall, s.kick_delay_median, s.kick_delay_p95,
                 static_cast<unsigned long long>(s.false_kicks));
   o << line;
+  std::snprintf(line, sizeof line,
+                "  by class: kicker kicks %llu/%llu (recall %.1f %%, delay median %.2f), robot collisions %llu/%llu "
+                "(recall %.1f %%, delay median %.2f)\n",
+                static_cast<unsigned long long>(s.kicker_detected), static_cast<unsigned long long>(s.kicker_counted),
+                100 * s.kicker_recall, s.kicker_delay_median, static_cast<unsigned long long>(s.collision_detected),
+                static_cast<unsigned long long>(s.collision_counted), 100 * s.collision_recall,
+                s.collision_delay_median);
+  o << line;
+  std::snprintf(line, sizeof line, "  deflections off robots (not kicks; matched, not false): %llu/%llu detected\n",
+                static_cast<unsigned long long>(s.deflection_detected),
+                static_cast<unsigned long long>(s.deflection_counted));
+  o << line;
   std::snprintf(line, sizeof line, "chips: %llu/%llu classified chip in time; flat kicks called chip: %llu/%llu\n",
                 static_cast<unsigned long long>(s.chips_correct), static_cast<unsigned long long>(s.chips_counted),
                 static_cast<unsigned long long>(s.flats_called_chip), static_cast<unsigned long long>(s.flats_counted));
@@ -383,9 +455,20 @@ std::string score_json(const VisionScore& s) {
                 {"delay_p95_frames", s.kick_delay_p95}, {"false", s.false_kicks},
                 {"chips_counted", s.chips_counted},   {"chips_correct", s.chips_correct},
                 {"flats_counted", s.flats_counted},   {"flats_called_chip", s.flats_called_chip}};
+  j["kicks"]["kicker"] = {{"counted", s.kicker_counted}, {"detected", s.kicker_detected},
+                          {"recall", s.kicker_recall}, {"delay_median_frames", s.kicker_delay_median}};
+  j["kicks"]["collision"] = {{"counted", s.collision_counted}, {"detected", s.collision_detected},
+                             {"recall", s.collision_recall}, {"delay_median_frames", s.collision_delay_median}};
+  j["kicks"]["deflection"] = {{"counted", s.deflection_counted}, {"detected", s.deflection_detected}};
+  json fl = json::array();
+  for (const auto& f : s.false_kick_list)
+    fl.push_back({{"t_start", f.t_start}, {"t_first", f.t_first}, {"robot_dist", f.robot_dist}, {"max_dv", f.max_dv},
+                  {"speed_before", f.speed_before}, {"speed_after", f.speed_after}});
+  j["false_kick_list"] = fl;
   json list = json::array();
   for (const auto& k : s.kicks) {
     json x{{"t", k.t_true},         {"speed", k.speed}, {"chip", k.chip},       {"apex", k.apex},
+           {"class", k.deflection ? "deflection" : k.collision ? "collision" : "kicker"}, {"robot", k.robot},
            {"detected", k.detected}, {"ever_chip", k.ever_chip}};
     if (k.detected) x["delay_frames"] = k.delay_frames;
     if (k.chip_at_frames) x["chip_at_frames"] = *k.chip_at_frames;

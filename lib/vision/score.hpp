@@ -39,6 +39,24 @@ struct ScoreOptions {
   double robot_accel = 0.5;       // truth |acceleration| above this: the robot "manoeuvres" [m/s^2]
   double kick_settle = 0.0;       // ball errors within this after a true kick are left out [s]
   double teleport_settle = 0.3;   // ... and within this after the simulator placed the ball [s]
+  // True kicks (a launch: the ball speeds up by >= kick_jump between two truth
+  // samples with a robot centre within kick_robot_dist) are split into two
+  // classes. *Kicker*: the kicker fired (lib/sim kKick): the ball leaves from the
+  // robot's dribbler point, i.e. it sits on the robot's heading line
+  // (|lateral| <= kicker_lateral) ahead of the centre by >= kicker_ahead, and its
+  // velocity relative to the robot points along the heading (<= kicker_angle).
+  // *Collision*: anything else (lib/sim kTouch: the hull, the front corner, the
+  // front plate off-centre). Both are in the truth set (an SSL tracker's
+  // kicked_ball means "a robot launched the ball"; autorefs use it for touches),
+  // recall is reported per class and false kicks are detections matching neither.
+  // A *deflection* (the velocity changes by >= kick_jump at a robot but the ball
+  // does not speed up by that much: it bounced off) is no kick and has no recall
+  // bar, but a detection matching it is not a false kick either.
+  double kick_jump = 0.5;         // [m/s]
+  double kick_robot_dist = 0.25;  // [m]
+  double kicker_ahead = 0.085;    // sim robot: centre to dribbler 0.075 + ball radius 0.0215, less 1 cm [m]
+  double kicker_lateral = 0.02;   // the kicker launches from the heading line; rotation smears it [m]
+  double kicker_angle = 0.15;     // relative launch direction vs heading [rad]
   CameraPositions cameras;        // for the seam regime (count() == 0: no seam regime)
 };
 
@@ -56,10 +74,22 @@ struct KickScore {
   double speed = 0;        // [m/s] 3-D
   double apex = 0;         // [m], 0 for flat kicks
   bool chip = false;
+  bool collision = false;  // launched by a robot's body, not its kicker (see ScoreOptions)
+  bool deflection = false; // velocity changed by >= kick_jump at a robot without speeding up: not a kick
+  std::uint32_t robot = 0; // robot key (blue: 1000 + id) that launched it
   bool detected = false;
   double delay_frames = 0; // first output with this kick minus the true kick time [camera frames]
   std::optional<bool> chip_at_frames;  // classification chip_frames after the kick
   bool ever_chip = false;  // flagged chip at any time within 0.5 s
+};
+
+// A detected kick that matches no true kick, with the truth around its start
+// (for reading what the detector saw).
+struct FalseKick {
+  double t_start = 0, t_first = 0;  // [s]
+  double robot_dist = 0;   // truth: nearest robot centre to the ball at t_start [m]
+  double max_dv = 0;       // truth: largest ball velocity change between two samples in t_start -0.05..+0.1 s [m/s]
+  double speed_before = 0, speed_after = 0;  // truth ball speed at t_start -0.05 / +0.1 s [m/s]
 };
 
 struct VisionScore {
@@ -82,7 +112,13 @@ struct VisionScore {
   std::uint64_t false_kicks = 0;            // output kicks matching no true kick
   // Summaries of `kicks`.
   double kick_delay_median = 0, kick_delay_p95 = 0, kick_recall = 0;
-  std::uint64_t kicks_counted = 0, kicks_detected = 0;
+  std::uint64_t kicks_counted = 0, kicks_detected = 0;            // both classes, >= min_kick_speed
+  std::uint64_t kicker_counted = 0, kicker_detected = 0;          // ... kicker kicks only
+  std::uint64_t collision_counted = 0, collision_detected = 0;    // ... robot collisions only
+  double kicker_recall = 0, collision_recall = 0;
+  double kicker_delay_median = 0, collision_delay_median = 0;     // [camera frames]
+  std::uint64_t deflection_counted = 0, deflection_detected = 0;  // deflections, >= min_kick_speed after
+  std::vector<FalseKick> false_kick_list;
   std::uint64_t chips_counted = 0, chips_correct = 0;
   std::uint64_t flats_counted = 0, flats_called_chip = 0;
 };

@@ -1,0 +1,141 @@
+// ssl-evaluate vision's true-kick classes (lib/vision/score): the scorer only
+// sees truth samples (100 Hz), not the simulator's events, so it infers
+// "kicker kick" vs "robot collision" from geometry. Checked here against the
+// events lib/sim emits (kKick vs kTouch) on kicks and collisions run in-process.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "core/rng.hpp"
+#include "sim/world.hpp"
+#include "sslkit.pb.h"
+#include "vision/score.hpp"
+
+using namespace sslkit;
+using namespace sslkit::vision;
+
+namespace {
+
+struct SimEvent {
+  double t;
+  bool kick;  // kKick, else kTouch
+};
+
+struct Trial {
+  std::vector<WorldState> truth;
+  std::vector<SimEvent> events;
+};
+
+// mode 0: a kicker kicks a resting ball at its front (robot at rest or driving);
+// mode 1: a robot drives its side into a resting ball;
+// mode 2: a robot drives into a resting ball with its front corner (off-centre).
+Trial run_trial(int mode, Rng& rng) {
+  sim::World w;
+  const double heading = rng.uniform(-3, 3);
+  const Vec2 h = unit(heading), left(-h.y(), h.x());
+  const Vec2 start(rng.uniform(-1, 1), rng.uniform(-1, 1));
+  const int r = w.add_robot(sim::TeamColor::kBlue, 3, start, heading);
+  // A second robot nearby but not touching: the classifier must pick the right one.
+  w.add_robot(sim::TeamColor::kYellow, 1, start - 0.4 * h + 0.3 * left, heading);
+  const double v = rng.uniform(0.8, 2.2);  // robot speed [m/s]
+  sim::SimCommand cmd = sim::SimCommand::local({v, 0}, 0);
+  Vec2 ball;
+  if (mode == 0) {
+    ball = start + 0.35 * h;  // straight ahead: reaches the kicker plate
+    cmd.kick_speed = rng.uniform(1.0, 4.0);
+  } else if (mode == 1) {
+    cmd = sim::SimCommand::local({0, v}, 0);  // sideways: the hull hits it
+    ball = start + 0.35 * left + rng.uniform(-0.03, 0.03) * h;
+  } else {
+    ball = start + 0.35 * h + rng.uniform(0.045, 0.08) * (rng.chance(0.5) ? left : Vec2(-left));
+  }
+  w.teleport_ball(Vec3(ball.x(), ball.y(), 0));
+  w.set_command(r, cmd);
+  Trial out;
+  const int steps_per_sample = 10;  // 1 ms physics, 100 Hz truth as `ssl-evaluate generate`
+  for (int i = 0; i < 800; ++i) {
+    if (i % steps_per_sample == 0) {
+      out.truth.emplace_back();
+      w.to_truth(&out.truth.back());
+    }
+    w.step();
+    for (const auto& e : w.events())
+      if (e.type == sim::EventType::kKick || e.type == sim::EventType::kTouch)
+        out.events.push_back({w.time(), e.type == sim::EventType::kKick});
+    if (i == 400) w.set_command(r, sim::SimCommand::stop());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(VisionScore, KickClassesAgreeWithTheSimulatorsEvents) {
+  Rng rng(2026);
+  int kicker_ok = 0, kicker_n = 0, collision_ok = 0, collision_n = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int mode = trial % 3;
+    const Trial t = run_trial(mode, rng);
+    VisionScorer scorer(ScoreOptions{});
+    for (const auto& s : t.truth) scorer.add_truth(s);
+    const VisionScore s = scorer.finish();
+    for (const auto& k : s.kicks) {
+      // The simulator's first kick/touch event within the truth interval of the jump.
+      const SimEvent* e = nullptr;
+      for (const auto& x : t.events)
+        if (x.t > k.t_true - 0.012 && x.t < k.t_true + 0.012) {
+          e = &x;
+          break;
+        }
+      if (!e) {
+        for (const auto& x : t.events) std::cerr << "event " << x.t << " kick " << x.kick << "\n";
+      }
+      ASSERT_NE(e, nullptr) << "trial " << trial << ": a true kick at " << k.t_true << " without a sim event";
+      if (e->kick) {
+        ++kicker_n;
+        kicker_ok += !k.collision;
+      } else if (mode != 0) {
+        ++collision_n;
+        collision_ok += k.collision;
+      }
+      // mode 0 with a kTouch: the plate's centre pushed the ball head-on before the
+      // kicker fired; along the heading from the dribbler point it is a kick to any
+      // camera (the one ambiguity of the inference; measured 3 of 20, all < 1 m/s).
+      EXPECT_EQ(k.robot, 1000u + 3u) << "trial " << trial;  // blue 3 launched it, not the bystander
+    }
+  }
+  // Enough of both classes, and the inferred class is the simulator's.
+  EXPECT_GE(kicker_n, 15);
+  EXPECT_GE(collision_n, 15);
+  EXPECT_EQ(kicker_ok, kicker_n);
+  EXPECT_EQ(collision_ok, collision_n);
+}
+
+// False kicks are detections that match no true kick of either class; a
+// detection of a collision is a detected collision, not a false kick.
+TEST(VisionScore, CollisionDetectionsAreNotFalseKicks) {
+  Rng rng(7);
+  const Trial t = run_trial(1, rng);
+  VisionScorer scorer(ScoreOptions{});
+  for (const auto& s : t.truth) scorer.add_truth(s);
+  // Find the true collision, then output one kick at its time and one at a quiet time.
+  VisionScorer probe(ScoreOptions{});
+  for (const auto& s : t.truth) probe.add_truth(s);
+  const VisionScore truth_only = probe.finish();
+  ASSERT_EQ(truth_only.kicks.size(), 1u);
+  ASSERT_TRUE(truth_only.kicks[0].collision);
+  const double tk = truth_only.kicks[0].t_true;
+  for (double t_out : {tk + 0.03, tk + 3.0}) {
+    Envelope env;
+    WorldState* w = env.mutable_world();
+    w->set_t(t_out);
+    w->mutable_kick()->set_t_start(t_out - 0.03);
+    scorer.add_output(env);
+  }
+  const VisionScore s = scorer.finish();
+  EXPECT_EQ(s.collision_counted, s.kicks[0].speed >= 1.0 ? 1u : 0u);
+  EXPECT_TRUE(s.kicks[0].detected);
+  EXPECT_EQ(s.false_kicks, 1u);
+  ASSERT_EQ(s.false_kick_list.size(), 1u);
+  EXPECT_NEAR(s.false_kick_list[0].t_start, tk + 2.97, 1e-9);
+}
