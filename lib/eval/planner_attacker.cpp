@@ -66,7 +66,10 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     co.skills.limits = co.planner.race.own;
     // A fixed routine is played from every restart (the "one script always" baseline), not
     // only from its own zone (where the others would get no routine at all).
-    if (k.policy->kind == Policy::Kind::kFixed) co.planner.search.match_zone = false;
+    // random keeps its draw from the kick's zone (opp.allow above).
+    // The planner may choose any routine from any restart, too: it then has every fixed
+    // routine among its options (measured, seed 2017, 400 kicks: 22 -> 26 goals).
+    co.planner.search.match_zone = false;
     // The book outlives the controller: the factory (holding `book`) lives for the whole batch.
     return std::make_unique<plan::Controller>(*book, opp, co);
   };

@@ -21,8 +21,15 @@ Team other(Team t) { return t == BLUE ? YELLOW : BLUE; }
 
 }  // namespace
 
+namespace {
+ControllerOptions controller_options(ControllerOptions o) {
+  if (!o.plan_dribbles) o.planner.search.dribble_dirs = 0;
+  return o;
+}
+}  // namespace
+
 Controller::Controller(const RoutineBook& book, const OpponentConfig& opp, ControllerOptions opt)
-    : book_(book), opp_(opp), opt_(std::move(opt)), planner_(book_, opp_, opt_.rules, opt_.planner) {}
+    : book_(book), opp_(opp), opt_(controller_options(std::move(opt))), planner_(book_, opp_, opt_.rules, opt_.planner) {}
 
 const char* Controller::phase() const {
   switch (phase_) {
@@ -299,7 +306,11 @@ void Controller::act_execute(const View& v, Output& out) {
       if (static_cast<int>(r.id) == receiver_id_ && decision_.valid && decision_.is_kick &&
           FreeKickDomain::is_redirect(decision_.first))
         face = angle_of(planner_.domain().redirect_target(decision_.first) - to);
-      c.motion = move_to(r, to, face, obstacles(v, i, false), opt_.skills);
+      // Runners keep off the ball until it is in play: a runner crossing it put the ball in
+      // play while the kicker waited (Position), then the kicker's touch was a double touch.
+      auto obs = obstacles(v, i, false);
+      obs.push_back({v.s.ball, 0.12});
+      c.motion = move_to(r, to, face, obs, opt_.skills);
     }
     command(v, i, c, out);
   }

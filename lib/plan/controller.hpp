@@ -31,6 +31,10 @@ struct ControllerOptions {
   bool lock_routine = true;            // refine only the routine of the last full choice
   double play_timeout = 6.0;           // [s] after the kick: the play is over
   bool timing = false;                 // report wall-clock think time (breaks byte-identity)
+  // The controller has no dribbling skill: a Dribble branch would be a plan the robots never
+  // follow (measured: 52 of 271 received passes chose Dribble, the holder stood still, 0 goals).
+  // false removes Dribble from the search (planner.search.dribble_dirs = 0).
+  bool plan_dribbles = false;
   SkillParams skills;
 };
 

@@ -194,8 +194,26 @@ double FreeKickDomain::redirect_speed() const {
   return std::max(1.0, rules_.rules().max_ball_speed - opt_.redirect_shot_margin);
 }
 
-void FreeKickDomain::react(FkState& s, const Vec2& to, double dt) const {
-  const double run = dt - race_.opp.reaction_delay;
+double FreeKickDomain::hold_clear(const FkState& s, double hold) const {
+  if (!opt_.tackle) return 1.0;
+  // The chasers re-plan as the ball stops at the receiver: their reaction delay counts again
+  // (with no delay the follow-up shot was predicted at 4 % and scored 12 %, s3-value note).
+  const MotionLimits& l = race_.opp;
+  double clear = 1.0;
+  for (int j = 0; j < s.n_theirs; ++j) {
+    if (j == s.goalie_theirs) continue;
+    const Robot& o = s.theirs[static_cast<std::size_t>(j)];
+    Vec2 d = s.ball - o.pos;
+    double n = d.norm();
+    if (n > 3.5) continue;  // cannot matter within a turn
+    double t = n <= opt_.tackle_reach ? 0.0 : time_to_reach(o.pos, o.vel, s.ball - d / n * opt_.tackle_reach, l);
+    clear *= 1.0 - 1.0 / (1.0 + std::exp(-(hold - t) / race_.slack_scale));
+  }
+  return clear;
+}
+
+void FreeKickDomain::react(FkState& s, const Vec2& to, double dt, double delay) const {
+  const double run = dt - delay;
   if (run <= 0) return;
   const Field& f = rules_.rules().field;
   // The chasers: the opponents nearest to the point (goalie excluded).
@@ -481,6 +499,13 @@ double FreeKickDomain::heuristic(const Action& a, const FkState& s) const {
       RaceParams rp = race_;
       if (s.in_play) rp.opp.reaction_delay = 0;  // the defence is already reacting
       double p = best_shot_probability(s, s.ball, rules_.rules().max_ball_speed, opt_.shoot_targets, rp, f);
+      if (s.in_play && opt_.tackle) {
+        // The holder still has to turn to the goal and fire before anyone takes the ball.
+        double h = angle_of(Vec2(f.half_length(), 0) - s.ball);
+        double hold = (s.aimed && std::abs(wrap_angle(s.aim - h)) <= opt_.aim_tolerance ? 0.0 : turn_time(s, h)) +
+                      opt_.hold_kick_time;
+        p *= hold_clear(s, hold);
+      }
       return p * opp_.rewards.goal;
     }
     case kPass:
@@ -500,6 +525,7 @@ RaceResult FreeKickDomain::race_of(const Action& a, const FkState& s) const {
   if (m.key == key) return m.r;
   FkState aimed = s;
   Kick k = kick_of(a, s);
+  double hold = 0;  // [s] a received ball is held this long before it leaves
   if (!s.aimed || std::abs(wrap_angle(s.aim - k.heading())) > opt_.aim_tolerance) {
     // Turning first: time passes and teammates keep running (opponents: no random step here,
     // this is the expected terminal state the parent plans with).
@@ -507,7 +533,15 @@ RaceResult FreeKickDomain::race_of(const Action& a, const FkState& s) const {
     advance(aimed, ctx_of(a.param), tt, nullptr);
     aimed.aim = k.heading();
     aimed.aimed = true;
+    hold = tt;
     k = kick_of(a, aimed);
+  }
+  double p_hold = 1.0;
+  if (s.in_play && s.holder >= 0 && opt_.tackle) {
+    // A received ball: the chasers keep running at it while the holder turns and fires.
+    hold += opt_.hold_kick_time;
+    p_hold = hold_clear(s, hold);
+    react(aimed, s.ball, hold, 0.0);
   }
   ++rollouts_;
   const Field& f = rules_.rules().field;
@@ -531,12 +565,23 @@ RaceResult FreeKickDomain::race_of(const Action& a, const FkState& s) const {
     ++rollouts_;
     RaceResult sr = shot_race(n, shot, sp, f);
     RaceResult c = r;
-    c.p_success = r.p_success * sr.p_success;
-    c.p_intercepted = r.p_intercepted + r.p_success * (sr.p_intercepted + sr.p_loose);
-    c.p_out = r.p_out + r.p_success * sr.p_out;
+    // Only a share of the one-touch shots is executed as planned (RaceParams::redirect_execution);
+    // the rest counts as lost.
+    const double ex = std::clamp(race_.redirect_execution, 0.0, 1.0);
+    c.p_success = r.p_success * ex * sr.p_success;
+    c.p_intercepted = r.p_intercepted + r.p_success * (ex * (sr.p_intercepted + sr.p_loose) + (1 - ex));
+    c.p_out = r.p_out + r.p_success * ex * sr.p_out;
     c.p_loose = r.p_loose;
     c.t_arrival = r.t_arrival + sr.t_arrival;
     r = c;
+  }
+  if (p_hold < 1.0) {
+    double lost = 1.0 - p_hold;
+    r.p_success *= p_hold;
+    r.p_out *= p_hold;
+    r.p_loose *= p_hold;
+    r.p_intercepted = r.p_intercepted * p_hold + lost;
+    for (int j = 0; j < r.n; ++j) r.p_intercept[static_cast<std::size_t>(j)] *= p_hold;
   }
   m.key = key;
   m.r = r;

@@ -71,6 +71,13 @@ struct SearchOptions {
   // a defender never "arrives", and waiting for it only lets the defence settle.
   double formation_deadline = 3.0;
   int chasers = 2;                  // opponents that run at the ball while a pass travels
+  // A received ball is held while the holder turns to aim: opponents that reach it within that
+  // time take it (lib/sim: a defender's dribbler wins a ball it touches). Measured (s3-value
+  // note): without this the follow-up shot was predicted at 19 % and scored 6 %, 38 % of those
+  // kicks were lost during the turn.
+  bool tackle = true;
+  double tackle_reach = 0.12;       // [m] opponent centre to ball distance that wins it
+  double hold_kick_time = 0.1;      // [s] from aimed to the ball leaving (settling, firing)
 };
 
 // One routine resolved for the current kick: which robot plays which role, where it goes.
@@ -149,7 +156,11 @@ class FreeKickDomain : public Domain<FkState> {
   Vec2 aim_point(int ti) const;
   // Opponents after a pass of `dt` seconds to `to`: the nearest `chasers` run at it (after
   // their reaction delay), the goalie shifts to cover a shot from there.
-  void react(FkState& s, const Vec2& to, double dt) const;
+  void react(FkState& s, const Vec2& to, double dt, double delay) const;
+  void react(FkState& s, const Vec2& to, double dt) const { react(s, to, dt, race_.opp.reaction_delay); }
+  // Chance that nobody takes the held ball at s.ball within `hold` seconds (opponents
+  // already reacting).
+  double hold_clear(const FkState& s, double hold) const;
   void race_outcomes(const Action& a, const FkState& s, Rng& rng, bool with_rewards, bool keep_kicked,
                      std::vector<Outcome<FkState>>& out) const;
   Violation violation(const Action& a, const FkState& s) const;

@@ -26,6 +26,10 @@ struct RaceParams {
   double chip_receive = 0.35;    // chance to trap a chip that reaches the receiver still hopping
                                  // (the dribbler catches only a ball on the ground; in lib/sim
                                  // most chipped passes bounce off or over the receiver)
+  // Share of planned one-touch shots (redirects) that leave as planned: the receiver must stand
+  // on the path aimed in time. Fitted on simulated batches (lib/sim, seed 2017, 400 kicks
+  // pooled over the built-in defences; s3-value note): predicted 16 % goals, 7 % scored.
+  double redirect_execution = 0.4;
 };
 
 struct Kick {

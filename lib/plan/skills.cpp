@@ -140,14 +140,19 @@ SkillCommand redirect(const Robot& r, const BallTrajectory& ball, const Vec2& ta
   SkillCommand c;
   Vec2 at, travel;
   if (!meet_point(r, ball, p, 0.1, &at, &travel)) return receive(r, ball, obstacles, p);
-  double face = angle_of(target - at);
+  // The ball leaves with the robot's own velocity added (lib/sim, real kickers alike): the
+  // kicker points where its part of the ball velocity must go, so the sum heads at the target.
+  Vec2 want = unit(angle_of(target - at)) * speed - r.vel;
+  double face = want.norm() > 1e-6 ? angle_of(want) : angle_of(target - at);
   // The kicker (front centre) on the ball path, facing the target.
   Vec2 stand = at - unit(face) * p.center_to_front;
   c.motion = move_to(r, stand, face, obstacles, p);
-  // Armed only once nearly aimed: a ball arriving early is received, not kicked astray.
-  if (std::abs(wrap_angle(face - r.theta)) < 3 * p.aim_tolerance) {
+  // Armed only once aimed: a ball arriving early is received, not kicked astray (armed at
+  // 3 x aim_tolerance, 8.6 deg, most one-touch shots from 2-3 m missed the 1 m goal).
+  if (std::abs(wrap_angle(face - r.theta)) < p.redirect_tolerance) {
     c.kick = KickType::kFlat;
-    c.kick_speed = kicker_speed_for(r.vel, r.theta, 0.0, speed);
+    // Never commanded above the planned ball speed (the speed cap holds for the command too).
+    c.kick_speed = std::min(speed, kicker_speed_for(r.vel, r.theta, 0.0, speed));
   } else {
     c.dribbler = p.dribbler;
   }
@@ -167,7 +172,7 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
     c.dribbler = 1.0;
     if (std::abs(err) <= p.aim_tolerance) {
       c.kick = type;
-      c.kick_speed = kicker_speed_for(r.vel, r.theta, elevation, speed);
+      c.kick_speed = std::min(speed, kicker_speed_for(r.vel, r.theta, elevation, speed));
     }
     return c;
   }
@@ -185,7 +190,7 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
     if (aim_err <= p.aim_tolerance) {
       c.kick = type;
       // The ball leaves with the robot's velocity added: command the difference.
-      c.kick_speed = kicker_speed_for(r.vel, r.theta, elevation, speed);
+      c.kick_speed = std::min(speed, kicker_speed_for(r.vel, r.theta, elevation, speed));
     }
     return c;
   }

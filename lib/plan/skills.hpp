@@ -21,6 +21,7 @@ struct SkillParams {
   double behind_ball = 0.11;   // [m] kicker centre behind the ball when kicking (radius + ball)
   double approach = 0.25;      // [m] approach point behind the ball before the final push
   double aim_tolerance = 0.05; // [rad] fire only when aimed this well
+  double redirect_tolerance = 0.06;  // [rad] a one-touch shot is armed only when aimed this well
   double dribbler = 0.5;       // 0..1 while receiving or carrying
   double turn_rate = 6.0;      // [rad/s] turning on the spot with the ball on the dribbler
   bool turn_with_ball = true;  // kick_ball may turn with a received ball (never for the place
