@@ -17,6 +17,27 @@ void KickDetector::reset() {
   for (auto& c : cams_) c.n = 0, c.cand.active = false;
 }
 
+bool KickDetector::deviates(const Camera& c, const Sample& before, const Sample& now) {
+  if (p_.min_deviation <= 0) return true;
+  // Least-squares line through the detections up to `before`.
+  double st = 0, stt = 0;
+  Vec2 sp = Vec2::Zero(), stp = Vec2::Zero();
+  int m = 0;
+  for (int i = 0; i < c.n; ++i) {
+    const Sample& q = c.hist[i];
+    if (q.t > before.t + 1e-9 || q.t < before.t - p_.pre_window) continue;
+    const double x = q.t - before.t;
+    st += x, stt += x * x, sp += q.pos, stp += x * q.pos, ++m;
+  }
+  if (m < p_.pre_samples) return true;  // too little history: the other validators decide
+  const double den = m * stt - st * st;
+  const Vec2 v = den > 1e-12 ? Vec2((m * stp - st * sp) / den) : Vec2::Zero();
+  const Vec2 p0 = (sp - v * st) / m;  // fitted position at before.t
+  if ((now.pos - (p0 + v * (now.t - before.t))).norm() > p_.min_deviation) return true;
+  ++s_.no_deviation;
+  return false;
+}
+
 KickEvent KickDetector::make_event(const Camera& c, const Sample& prev, const Sample& now, std::uint32_t cam,
                                    bool pair_has_kick) const {
   const Candidate& k = c.cand;
@@ -105,7 +126,7 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
       const Vec2 kd = vk.norm() > 1e-6 ? Vec2(vk.normalized()) : Vec2::UnitX();
       const double travel = (now.pos - rp).dot(kd) - d0.dot(kd);
       if (vr.norm() > p_.confirm_speed && v.norm() < p_.max_speed && ang < p_.max_angle && away &&
-          travel > p_.min_travel) {
+          travel > p_.min_travel && deviates(c, k.before, now)) {
         if (now.t - last_kick_ >= p_.min_interval) {
           result = make_event(c, prev, now, cam_id, false);
           last_kick_ = result->t_kick;
@@ -160,7 +181,8 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
               if (two_pairs) k.before = pp;
             }
           }
-          if (sp > p_.instant_speed || two_pairs) {
+          // Otherwise (or if the ball has not left its motion yet) the next pair confirms.
+          if ((sp > p_.instant_speed || two_pairs) && deviates(c, k.before, now)) {
             result = make_event(c, prev, now, cam_id, !two_pairs);
             last_kick_ = result->t_kick;
             ++s_.kicks;

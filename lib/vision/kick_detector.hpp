@@ -10,7 +10,8 @@
 // speed, direction consistency, distance to the kicker increasing, below the
 // outlier speed). A strong candidate (> instant_speed) fires at once. The kick
 // time and position are back-tracked along the post-kick line to the kicker's
-// front (robot centre + front_offset along its heading).
+// front (robot centre + front_offset along its heading). No kick fires unless the
+// ball also left its own pre-kick motion over ground (min_deviation).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -37,6 +38,16 @@ struct KickDetectorParams {
   double min_travel = 0.02;      // over two pairs the ball left the robot by at least this [m]
   double two_pair_speed = 0.3;   // ... and the earlier pair moved away at least this fast [m/s]
   double max_backtrack = 0.05;   // the kick time is at most this before the first moving sample [s]
+  // A kick changes the ball's motion over ground. Before any kick fires, the newest
+  // detection must lie at least min_deviation off the ball's motion before the kick
+  // (a line fit through this camera's detections up to the candidate's pre-kick
+  // sample, at least pre_samples within pre_window; with less history this check
+  // is skipped). It rejects a robot driving away from a resting ball and a ball
+  // rolling past a robot: the ball moves relative to the robot, but not differently
+  // over ground. At 3 mm noise the extrapolation 2-3 frames ahead errs ~5 mm per axis.
+  double min_deviation = 0.02;   // [m], 0 = off
+  int pre_samples = 3;           // [1]
+  double pre_window = 0.08;      // [s]
 };
 
 struct KickEvent {
@@ -53,6 +64,7 @@ struct KickDetectorStats {
   std::uint64_t candidates = 0;
   std::uint64_t kicks = 0;
   std::uint64_t rejected = 0;    // candidates a validator refused
+  std::uint64_t no_deviation = 0;  // would-be kicks held back: the ball kept its motion over ground
 };
 
 class KickDetector {
@@ -83,11 +95,13 @@ class KickDetector {
   };
   struct Camera {
     std::uint32_t id = 0;
-    std::array<Sample, 4> hist{};
+    std::array<Sample, 8> hist{};
     int n = 0;
     Candidate cand;
   };
   Camera& camera(std::uint32_t id);
+  // Is `now` off the ball's motion up to `before` (see min_deviation)?
+  bool deviates(const Camera& c, const Sample& before, const Sample& now);
   KickEvent make_event(const Camera& c, const Sample& prev, const Sample& now, std::uint32_t camera,
                        bool pair_has_kick) const;
 

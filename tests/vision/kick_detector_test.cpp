@@ -112,3 +112,45 @@ TEST(VisionKickDetector, DetectsKickFromMovingRobot) {
   }
   EXPECT_GE(detected, total - 1);  // measured: all
 }
+
+// No kick without a change of the ball's motion over ground (min_deviation):
+// a robot backing away from a resting ball, and a ball rolling past a robot at
+// 0.12 m, both at 3 mm noise. Before the check, both fired (issue 5: most false
+// kicks of the simulator runs were these); the same runs with min_deviation = 0
+// must fire, or the test would prove nothing.
+namespace {
+int false_kicks(double min_deviation) {
+  const double dt = 1 / 75.0;
+  int kicks = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Rng rng(900 + trial);
+    KickDetectorParams p;
+    p.min_deviation = min_deviation;
+    KickDetector det(p);
+    const double heading = rng.uniform(-3, 3);
+    const Vec2 h = unit(heading), side(-h.y(), h.x());
+    const Vec2 r0(0.3, -0.2);
+    const bool backing = trial % 2 == 0;
+    const double speed = 1.2 + 0.05 * trial;  // robot (backing) or ball (rolling past) [m/s]
+    for (double t = 0.5; t < 2.0; t += dt) {
+      const double tau = t - 1.0;
+      Vec2 rpos = r0, rvel = Vec2::Zero(), ball;
+      if (backing) {
+        if (tau > 0) rpos = r0 - speed * tau * h, rvel = -speed * h;
+        ball = r0 + 0.1 * h;
+      } else {
+        ball = r0 + 0.12 * side + speed * tau * h;  // passes the robot's side at t = 1
+      }
+      std::vector<FusedRobot> robots = kicker_at(rpos, heading, t);
+      robots[0].state.vel = rvel;
+      kicks += det.observe(0, t, ball + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), robots).has_value();
+    }
+  }
+  return kicks;
+}
+}  // namespace
+
+TEST(VisionKickDetector, NoKickWithoutAChangeOverGround) {
+  EXPECT_GT(false_kicks(0.0), 5);  // without the check they fire: it is what stops them
+  EXPECT_EQ(false_kicks(KickDetectorParams{}.min_deviation), 0);
+}
