@@ -46,6 +46,12 @@ Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraP
     b.segment<2>(0) += wl * nl * nl.dot(prior->p0);
     A.block<2, 2>(2, 2) += wd * nl * nl.transpose();
     b.segment<2>(2) += wd * nl * nl.dot(prior->base_vel);
+    // Elevation row: w * (vz - chip_tan * dir^T (v_xy - base_vel)).
+    Eigen::Matrix<double, 5, 1> je = Eigen::Matrix<double, 5, 1>::Zero();
+    je << 0, 0, -prior->chip_tan * prior->dir.x(), -prior->chip_tan * prior->dir.y(), 1;
+    const double we = prior->w_vz() * prior->w_vz();
+    A += we * je * je.transpose();
+    b += we * je * (-prior->chip_tan * prior->dir.dot(prior->base_vel));
   }
   r.th = A.ldlt().solve(b);
   if (!r.th.allFinite()) return r;
@@ -60,7 +66,10 @@ Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraP
   }
   r.n = used;
   r.rms = std::sqrt(ss / used);
-  r.cost = ss + (prior ? prior->penalty(Vec2(r.th(0), r.th(1)), Vec2(r.th(2), r.th(3))) : 0.0);
+  if (prior)
+    ss += prior->penalty(Vec2(r.th(0), r.th(1)), Vec2(r.th(2), r.th(3))) +
+          prior->chip_penalty(Vec2(r.th(2), r.th(3)), r.th(4));
+  r.cost = ss;
   r.ok = std::isfinite(r.cost);
   return r;
 }
@@ -120,14 +129,19 @@ std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<Kic
 
 ChipTest test_chip(const std::vector<KickSample>& s, double t0, const Vec2& flat_p0, const Vec2& flat_v0,
                    const KickPrior& prior, double sigma, const CameraPositions& cams, const BallParams& model,
-                   const ChipFitParams& cp, const FlatKickParams& fp, const ChipTestParams& tp) {
+                   const ChipFitParams& cp, const FlatKickParams& fp, const ChipTestParams& tp, bool was_chip) {
   ChipTest r;
   KickPrior pr = prior;
   if (pr.has_line) {
     // The direction prior's scale: the kick speed relative to the kicker, from a
     // flat fit without the prior (the data fix it well in either model).
     const FlatKickFit f0 = fit_flat_kick(s, t0, flat_p0, flat_v0, model, fp, false);
-    if (f0.ok) pr.speed = (f0.v0 - pr.base_vel).norm();
+    if (f0.ok) {
+      pr.speed = (f0.v0 - pr.base_vel).norm();
+      // Far off the line even for a chip's parallax: the line was wrong (another
+      // robot hit the ball, a misread heading).
+      if (std::abs(pr.deviation(f0.v0)) > tp.max_line_dev) pr.has_line = false;
+    }
   }
   pr.sigma_meas = std::max(sigma, tp.sigma_floor);
   r.chip_fit = fit_chip(s, t0, cams, model, cp, &pr);
@@ -145,7 +159,9 @@ ChipTest test_chip(const std::vector<KickSample>& s, double t0, const Vec2& flat
   const double v_h = (c.v0.head<2>() - (pr.has_line ? pr.base_vel : Vec2::Zero())).norm();
   const bool plausible = c.apex() >= tp.min_apex && c.v0.z() <= tp.max_vz &&
                          c.v0.z() <= std::tan(tp.max_elevation) * v_h && c.rms <= tp.max_rms_sigmas * pr.sigma_meas;
-  r.chip = plausible && r.llr > tp.threshold;
+  // Once called a chip, it stays one unless the evidence falls well below the threshold
+  // (a chip decided at one frame and dropped at the next is worse than either).
+  r.chip = plausible && r.llr > (was_chip ? tp.keep_fraction * tp.threshold : tp.threshold);
   return r;
 }
 

@@ -67,6 +67,10 @@ struct ChipTestParams {
   // first: with a kicker's line the flat model is the two-phase one only (the
   // rolling-from-start variant could mimic a chip's rising apparent speed).
   bool line_kicks_slide = true;
+  // The ball leaves the kicker's line by more than this (even a chip's parallax
+  // does not): the line is wrong and not used [rad].
+  double max_line_dev = 0.7;
+  double keep_fraction = 0.5;   // a chip stays one while llr > this x threshold [1]
 };
 
 struct ChipTest {
@@ -78,9 +82,11 @@ struct ChipTest {
 };
 
 // `flat_p0`/`flat_v0`: the flat fit's start (the current flat kick estimate);
-// `sigma`: the ball's measurement noise (std. dev.) [m].
+// `sigma`: the ball's measurement noise (std. dev.) [m]; `was_chip`: the last
+// test said chip (hysteresis).
 ChipTest test_chip(const std::vector<KickSample>& s, double t0, const Vec2& flat_p0, const Vec2& flat_v0,
                    const KickPrior& prior, double sigma, const CameraPositions& cams, const BallParams& model,
-                   const ChipFitParams& cp, const FlatKickParams& fp, const ChipTestParams& tp);
+                   const ChipFitParams& cp, const FlatKickParams& fp, const ChipTestParams& tp,
+                   bool was_chip = false);
 
 }  // namespace sslkit::vision

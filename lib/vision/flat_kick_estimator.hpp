@@ -9,6 +9,7 @@
 // the two-phase model then leaves a growing residual that a chip model absorbs
 // (a false chip). fit_flat_kick_best fits both and keeps the better.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "model/ball_model.hpp"
@@ -29,18 +30,34 @@ struct KickPrior {
   Vec2 base_vel = Vec2::Zero();   // the kicker's velocity, added to the kick [m/s]
   double speed = 0;               // kick speed relative to the kicker, rough [m/s]
   double sigma_lateral = 0.004;   // kick position across the line, std. dev. [m]
-  double sigma_dir = 0.04;        // direction of the relative velocity, std. dev. [rad]
+  double sigma_dir = 0.02;        // direction of the relative velocity, std. dev. [rad] (heading error + kicker misalignment)
+  // A chip kicker has a fixed chip angle: vz ~ chip_tan x the horizontal kick speed.
+  // Only the chip fit uses it (a flat kick has vz = 0). 40 deg +- 0.3 covers 25-55 deg.
+  double chip_tan = 0.84;         // tan(elevation) of a chip [1]
+  double sigma_chip_tan = 0.3;    // ... std. dev. [1]
   double sigma_meas = 0.0015;     // measurement noise the prior is weighed against, std. dev. [m]
   // Weights of the two prior residuals in units of the measurement noise.
   double w_lateral() const { return sigma_meas / sigma_lateral; }
   double w_dir() const { return sigma_meas / (sigma_dir * std::max(speed, 0.5)); }
+  double w_vz() const { return sigma_meas / (sigma_chip_tan * std::max(speed, 0.5)); }
   Vec2 normal() const { return Vec2(-dir.y(), dir.x()); }
+  // Signed angle of a ball velocity, relative to the kicker, off the line [rad].
+  double deviation(const Vec2& v) const {
+    const Vec2 rel = v - base_vel;
+    return std::atan2(dir.x() * rel.y() - dir.y() * rel.x(), dir.dot(rel));
+  }
   // The prior's share of a fit cost [m^2] (0 without a line).
   double penalty(const Vec2& p0_fit, const Vec2& v_fit) const {
     if (!has_line) return 0;
     const Vec2 n = normal();
     const double a = w_lateral() * n.dot(p0_fit - p0), b = w_dir() * n.dot(v_fit - base_vel);
     return a * a + b * b;
+  }
+  // The chip's share on top: vz against chip_tan x the speed along the line.
+  double chip_penalty(const Vec2& v_fit, double vz) const {
+    if (!has_line) return 0;
+    const double c = w_vz() * (vz - chip_tan * dir.dot(v_fit - base_vel));
+    return c * c;
   }
 };
 

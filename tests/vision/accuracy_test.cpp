@@ -94,9 +94,21 @@ TEST(VisionAccuracy, KicksAndChips) {
   EXPECT_GE(s.kick_recall, 0.85);           // bar 99 %; measured 8/8 here (bench-vision.md)
   EXPECT_LE(s.kick_delay_median, 3.0);      // bar 2 frames
   EXPECT_LE(s.flats_called_chip, 1u + s.flats_counted / 10);  // bar 1 %
-  // Chip classification is the weakest part (bar 95 %; measured 1/3 .. 3/4, bench-vision.md):
-  // this only guards that chips are recognised at all.
-  EXPECT_GE(s.chips_correct, 1u);
+  // Bar 95 % of chips (apex >= 0.3 m) called chip 8 frames after the kick; 3/3 here.
+  EXPECT_GE(s.chips_correct + 1, s.chips_counted);
+}
+
+// Chip vs flat 8 camera frames after the kick (the likelihood-ratio test with the
+// kicker's line, chip_estimator.hpp), on chips only, both noise levels of the bars.
+// Bar 95 % (not met at 3 mm): measured here 10/11 at 1.5 mm, 9/11 at 3 mm (s3-chip.md).
+TEST(VisionAccuracy, ChipsWithinEightFrames) {
+  const VisionScore a = run({"chips"}, 0.0015, 15, 120);
+  const VisionScore b = run({"chips"}, 0.003, 15, 120);
+  ASSERT_GE(a.chips_counted, 5u);
+  ASSERT_GE(b.chips_counted, 5u);
+  EXPECT_GE(static_cast<double>(a.chips_correct) / static_cast<double>(a.chips_counted), 0.85);
+  EXPECT_GE(static_cast<double>(b.chips_correct) / static_cast<double>(b.chips_counted), 0.75);
+  EXPECT_EQ(a.flats_called_chip + b.flats_called_chip, 0u);
 }
 
 

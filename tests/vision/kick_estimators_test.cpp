@@ -133,3 +133,113 @@ TEST(VisionChipEstimator, ReportsTheSamplesItUsed) {
     EXPECT_NE(u.camera, 99u);
   }
 }
+
+// --- chip vs flat (test_chip): likelihood ratio with the kicker's line ---------
+
+namespace {
+
+// One camera's detections of a kick from a kicker at `p0` facing `heading`, 8 camera
+// frames long (what the scorer reads: 8 frames after the kick), sigma 1.5 mm.
+std::vector<KickSample> one_camera_kick(const BallTrajectory& tr, const Vec3& cam, double sigma, Rng& rng,
+                                        int frames = 7) {
+  std::vector<KickSample> s;
+  const double phase = rng.uniform(0.001, 1 / 75.0);
+  for (int k = 0; k < frames; ++k) {
+    const double tau = phase + k / 75.0;
+    const Vec3 b = tr.state_at(tau).pos;
+    s.push_back({30 + tau, project_to_ground(b, cam, 0.0215) + Vec2(rng.normal(0, sigma), rng.normal(0, sigma)), 0});
+  }
+  return s;
+}
+
+KickPrior line_of(const Vec2& p0, double heading, double speed) {
+  KickPrior k;
+  k.has_line = true;
+  k.p0 = p0;
+  k.dir = Vec2(std::cos(heading), std::sin(heading));
+  k.speed = speed;
+  return k;
+}
+
+}  // namespace
+
+// A 0.35-0.45 m chip seen by one camera for 7 detections (~8 frames), 1.2 m to the
+// side of the camera's nadir: its ground projection leaves the kicker's line, which
+// the flat model cannot follow. Without the line the same data are not enough
+// (the old F test needed 9-10 frames). Flat kicks on the same line are never chips.
+TEST(VisionChipTest, KickerLineDecidesOneCameraChipsWithinEightFrames) {
+  BallParams m;
+  CameraPositions cams;
+  const Vec3 cam(0, 0, 4.0);
+  cams.set(0, cam);
+  const ChipTestParams tp;
+  int chips_line = 0, chips_free = 0, flats_called = 0;
+  Rng rng(31);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double heading = rng.uniform(-0.3, 0.3);
+    const Vec2 p0(-1.0, 1.2);
+    const double speed = rng.uniform(4.5, 5.5), el = rng.uniform(0.6, 0.8);
+    const Vec3 v(speed * std::cos(el) * std::cos(heading), speed * std::cos(el) * std::sin(heading),
+                 speed * std::sin(el));
+    const std::vector<KickSample> chip = one_camera_kick(BallTrajectory(ChipBall(p0, v, m)), cam, 0.0015, rng);
+    const Vec2 vh = v.head<2>();
+    const KickPrior line = line_of(p0, heading, vh.norm());
+    const ChipTest with = test_chip(chip, 30, p0, vh, line, 0.0015, cams, m, {}, {}, tp);
+    KickPrior none = line;
+    none.has_line = false;
+    const ChipTest without = test_chip(chip, 30, p0, vh, none, 0.0015, cams, m, {}, {}, tp);
+    chips_line += with.chip;
+    chips_free += without.chip;
+    if (with.comparable && without.comparable) {
+      EXPECT_GT(with.llr, without.llr);
+    }
+
+    const Vec2 vf = Vec2(std::cos(heading), std::sin(heading)) * rng.uniform(2.0, 6.5);
+    const std::vector<KickSample> flat =
+        one_camera_kick(BallTrajectory(FlatBall::kicked(p0, vf, m)), cam, 0.0015, rng, 30);
+    for (int n = tp.min_samples; n <= 30; ++n) {  // every test the filter makes on the way
+      const std::vector<KickSample> part(flat.begin(), flat.begin() + n);
+      flats_called += test_chip(part, 30, p0, vf, line_of(p0, heading, vf.norm()), 0.0015, cams, m, {}, {}, tp).chip;
+    }
+  }
+  EXPECT_GE(chips_line, 18);
+  EXPECT_LT(chips_free, chips_line - 5);
+  EXPECT_EQ(flats_called, 0);
+}
+
+// The line holds only for a ball that rested in a robot's mouth; a ball that leaves
+// far off the line (another robot hit it) drops the line instead of making a chip.
+TEST(VisionChipTest, KickerLineOnlyFromTheMouthAndDroppedWhenFarOff) {
+  const KickPrior tmpl;
+  const KickerMouth mouth;
+  const Vec2 robot(1, 1);
+  const double heading = 0.5;
+  const Vec2 h(std::cos(heading), std::sin(heading)), side(-h.y(), h.x());
+  EXPECT_TRUE(kicker_line(tmpl, mouth, robot + 0.1 * h, robot, heading, Vec2::Zero(), 3 * h).has_line);
+  EXPECT_FALSE(kicker_line(tmpl, mouth, robot + 0.1 * side, robot, heading, Vec2::Zero(), 3 * side).has_line);
+  EXPECT_FALSE(kicker_line(tmpl, mouth, robot - 0.1 * h, robot, heading, Vec2::Zero(), -3 * h).has_line);
+  const KickPrior k = kicker_line(tmpl, mouth, robot + 0.1 * h + 0.01 * side, robot, heading, Vec2(0.5, 0), 3 * h);
+  ASSERT_TRUE(k.has_line);
+  EXPECT_NEAR(k.deviation(Vec2(0.5, 0) + 3 * h), 0, 1e-9);
+  EXPECT_NEAR(k.deviation(Vec2(0.5, 0) + 3 * side), kPi / 2, 1e-9);
+
+  // A flat ball 1 rad off the line of a kicker (the ball was really hit by a
+  // neighbour): with the line forced on, the flat model would pay for it and a
+  // chip might absorb it; the test drops the line and sees a flat ball.
+  BallParams m;
+  CameraPositions cams;
+  const Vec3 cam(0, 0, 4.0);
+  cams.set(0, cam);
+  Rng rng(32);
+  int called = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vec2 p0(-1.0, 1.2);
+    const Vec2 vf = Vec2(std::cos(heading + 1.0), std::sin(heading + 1.0)) * 4.0;
+    const std::vector<KickSample> flat =
+        one_camera_kick(BallTrajectory(FlatBall::kicked(p0, vf, m)), cam, 0.0015, rng, 12);
+    const ChipTest t = test_chip(flat, 30, p0, vf, line_of(p0, heading, 4.0), 0.0015, cams, m, {}, {}, {});
+    called += t.chip;
+    EXPECT_LT(t.llr, ChipTestParams{}.threshold);  // no evidence either way once the line is gone
+  }
+  EXPECT_EQ(called, 0);
+}
