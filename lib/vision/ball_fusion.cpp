@@ -100,13 +100,17 @@ void BallFusion::start_kick(const KickEvent& e, const std::vector<FusedRobot>& r
     if (x.t < e.t_kick) rest = x.pos, t_rest = x.t;
     else if (x.t < e.t_detect) k.samples.push_back(x);
   }
+  // The kicker's line: of the robots holding the resting ball in their mouth (two
+  // may, in a duel), the one whose line the ball took.
   k.prior = p_.kick_prior;
-  for (const auto& r : robots)
-    if (r.team == e.team && r.id == e.robot_id) {
-      const double dt = t_rest - r.state.t;  // the kicker where the ball rested
-      k.prior = kicker_line(p_.kick_prior, p_.kicker_mouth, rest, r.state.pos + r.state.vel * dt,
-                            r.state.orientation + r.state.omega * dt, r.state.vel, e.vel);
-    }
+  double best = kInf;
+  for (const auto& r : robots) {
+    const double dt = t_rest - r.state.t;  // the robot where the ball rested
+    const KickPrior c = kicker_line(p_.kick_prior, p_.kicker_mouth, rest, r.state.pos + r.state.vel * dt,
+                                    r.state.orientation + r.state.omega * dt, r.state.vel, e.vel);
+    const double d = c.has_line ? std::abs(c.deviation(e.vel)) : kInf;
+    if (d < best) best = d, k.prior = c;
+  }
   k.info.t_start = e.t_kick;
   k.t0 = e.t_kick;
   k.info.pos = e.pos;
@@ -153,7 +157,7 @@ void BallFusion::refit_kick() {
     const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
     const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
     const ChipTest ct = test_chip(k.samples, k.t0, p0, v0, k.prior, p_.tracker.sigma_pos, cams_, model_, p_.chip,
-                                  p_.flat, p_.chip_test);
+                                  p_.flat, p_.chip_test, info.chip);
     if (ct.chip) {
       k.chip = ct.chip_fit;
       if (!info.chip) ++s_.chips;
