@@ -15,6 +15,7 @@
 #include "core/diag.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/rng.hpp"
 #include "eval/kick_sim.hpp"
 #include "eval/report.hpp"
 
@@ -87,9 +88,9 @@ class CountingSimulator : public KickSimulator {
 // (also when a batch throws).
 class ProgressMonitor {
  public:
-  ProgressMonitor(bool on, std::uint64_t total, const std::atomic<std::uint64_t>* count) {
+  ProgressMonitor(bool on, std::uint64_t total, const std::atomic<std::uint64_t>* count, const std::string& label) {
     if (!on) return;
-    progress_.emplace("learn-initial", total, "kicks");
+    progress_.emplace(label, total, "kicks");
     thread_ = std::thread([this, count] {
       while (!stop_.load()) {
         progress_->update(count->load());
@@ -110,6 +111,28 @@ class ProgressMonitor {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+// Paired comparison of a candidate's cell with the planner's (same kick indices, same seeds).
+CandidateResult compare(const plan::InitialAction& a, const Cell& planner, const Cell& cand) {
+  if (cand.kicks.size() != planner.kicks.size()) throw Error("internal: unpaired cell for " + planner.opponent);
+  CandidateResult c;
+  c.action = a;
+  c.counts = cand.counts();
+  for (std::size_t i = 0; i < cand.kicks.size(); ++i) {
+    if (cand.kicks[i].index != planner.kicks[i].index) throw Error("internal: unpaired kicks for " + planner.opponent);
+    bool g1 = cand.kicks[i].outcome == Outcome::kGoal, g0 = planner.kicks[i].outcome == Outcome::kGoal;
+    c.wins += g1 && !g0;
+    c.losses += g0 && !g1;
+  }
+  c.p = mcnemar_one_sided(c.wins, c.losses);
+  c.p_adjusted = c.p;
+  return c;
+}
+
+std::string signed_points(double gain) {
+  std::string s = gain >= 0 ? "+" : "";
+  return s += pct(gain);
+}
 
 }  // namespace
 
@@ -227,7 +250,7 @@ LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& m
   const std::uint64_t total = std::uint64_t{base.kicks} * base.opponents.size() * (1 + cands.size());
   std::vector<Report> reps;
   {
-    ProgressMonitor monitor(bo.progress, total, &played);
+    ProgressMonitor monitor(bo.progress, total, &played, "learn-initial screen");
     reps.push_back(run_batch(base, counted(base), ro));
     for (const auto& a : cands) {
       // Every opponent gets this candidate; planner+initial shares the planner's kick seeds.
@@ -246,10 +269,16 @@ LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& m
   res.config = base.to_json();
   json cj = json::array();
   for (const auto& a : cands) cj.push_back(a.describe());
+  const std::uint32_t confirm_kicks = o.confirm_kicks.value_or(base.kicks);
   res.config["learner"] = {{"candidates", cj},
                            {"alpha", o.alpha},
                            {"min_gain", o.min_gain},
-                           {"test", "exact one-sided McNemar on paired kicks, Bonferroni over candidates"}};
+                           {"confirm_kicks", confirm_kicks},
+                           {"confirm_seed", confirm_seed(base.seed)},
+                           {"test", confirm_kicks ? "screen selects the most goals; exact one-sided McNemar on the "
+                                                    "paired kicks of a fresh confirmation batch"
+                                                  : "exact one-sided McNemar on the paired screen kicks, Bonferroni "
+                                                    "over the candidates"}};
   const double K = static_cast<double>(cands.size());
   for (const auto& opp : base.opponents) {
     OpponentLearnResult r;
@@ -259,17 +288,8 @@ LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& m
     r.planner = pc->counts();
     for (std::size_t k = 0; k < cands.size(); ++k) {
       const Cell* cc = reps[k + 1].find(opp.name, "planner+initial");
-      if (!cc || cc->kicks.size() != pc->kicks.size()) throw Error("internal: unpaired cell for " + opp.name);
-      CandidateResult c;
-      c.action = cands[k];
-      c.counts = cc->counts();
-      for (std::size_t i = 0; i < cc->kicks.size(); ++i) {
-        if (cc->kicks[i].index != pc->kicks[i].index) throw Error("internal: unpaired kicks for " + opp.name);
-        bool g1 = cc->kicks[i].outcome == Outcome::kGoal, g0 = pc->kicks[i].outcome == Outcome::kGoal;
-        c.wins += g1 && !g0;
-        c.losses += g0 && !g1;
-      }
-      c.p = mcnemar_one_sided(c.wins, c.losses);
+      if (!cc) throw Error("internal: no planner+initial cell for " + opp.name);
+      CandidateResult c = compare(cands[k], *pc, *cc);
       c.p_adjusted = std::min(1.0, c.p * K);
       r.candidates.push_back(c);
     }
@@ -283,23 +303,83 @@ LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& m
       if (c.counts.goals() > b.counts.goals() || (c.counts.goals() == b.counts.goals() && c.p < b.p))
         r.best = static_cast<int>(k);
     }
-    const auto& b = r.candidates[static_cast<std::size_t>(r.best)];
-    const double gain = b.counts.rate() - r.planner.rate();
-    const std::string what = b.action.describe() + " " + (gain >= 0 ? "+" : "") + pct(gain) + " points, p = " +
-                             pval(b.p) + " x " + std::to_string(cands.size()) + " = " + pval(b.p_adjusted);
-    if (gain <= 0) {
-      r.reason = "no candidate scores more than the planner (best " + what + ")";
-    } else if (gain < o.min_gain) {
-      r.reason = "best " + what + ": gain below --min-gain " + pct(o.min_gain) + " points";
-    } else if (!(b.p_adjusted < o.alpha)) {
-      r.reason = "best " + what + ": not significant at alpha " + pval(o.alpha);
-    } else {
-      r.chosen = true;
-      r.reason = what + " < alpha " + pval(o.alpha);
-    }
     res.opponents.push_back(r);
   }
+
+  // Confirmation: fresh kicks for the planner and each opponent's screen winner (one batch,
+  // each opponent with its own action), only where the screen showed a gain.
+  if (confirm_kicks > 0) {
+    BatchConfig cc = base;
+    cc.seed = confirm_seed(base.seed);
+    cc.kicks = confirm_kicks;
+    cc.opponents.clear();
+    json ia = json::object();
+    for (std::size_t i = 0; i < res.opponents.size(); ++i) {
+      const auto& r = res.opponents[i];
+      const auto& b = r.candidates[static_cast<std::size_t>(r.best)];
+      if (b.counts.goals() <= r.planner.goals()) continue;
+      cc.opponents.push_back(base.opponents[i]);
+      ia[r.opponent] = action_json(b.action);
+    }
+    if (!cc.opponents.empty()) {
+      Policy p0, p1;
+      p0.kind = Policy::Kind::kPlanner;
+      p1.kind = Policy::Kind::kPlannerInitial;
+      cc.policies = {p0, p1};
+      cc.extra["initial_actions"] = ia;
+      played = 0;
+      Report rep;
+      {
+        ProgressMonitor monitor(bo.progress, std::uint64_t{confirm_kicks} * cc.opponents.size() * 2, &played,
+                                "confirm");
+        rep = run_batch(cc, counted(cc), ro);
+      }
+      for (auto& r : res.opponents) {
+        const Cell* c0 = rep.find(r.opponent, "planner");
+        const Cell* c1 = rep.find(r.opponent, "planner+initial");
+        if (!c0 || !c1) continue;
+        r.confirmed = true;
+        r.confirm_planner = c0->counts();
+        r.confirm = compare(r.candidates[static_cast<std::size_t>(r.best)].action, *c0, *c1);
+      }
+    }
+  }
+
+  for (auto& r : res.opponents) {
+    const auto& b = r.candidates[static_cast<std::size_t>(r.best)];
+    const double gain = b.counts.rate() - r.planner.rate();
+    const std::string screen = b.action.describe() + " " + signed_points(gain) + " points, p = " + pval(b.p) +
+                               " x " + std::to_string(cands.size()) + " = " + pval(b.p_adjusted);
+    if (gain <= 0) {
+      r.reason = "no candidate scores more than the planner (best " + screen + ")";
+    } else if (confirm_kicks == 0) {
+      if (gain < o.min_gain)
+        r.reason = "best " + screen + ": gain below --min-gain " + pct(o.min_gain) + " points";
+      else if (!(b.p_adjusted < o.alpha))
+        r.reason = "best " + screen + ": not significant at alpha " + pval(o.alpha);
+      else
+        r.chosen = true, r.reason = screen + " < alpha " + pval(o.alpha);
+    } else {
+      const double cg = r.confirm.counts.rate() - r.confirm_planner.rate();
+      const std::string conf = "confirmation " + signed_points(cg) + " points on " +
+                               std::to_string(r.confirm.counts.total()) + " fresh kicks, p = " + pval(r.confirm.p);
+      const std::string what = b.action.describe() + " (screen " + signed_points(gain) + "; " + conf + ")";
+      if (cg <= 0)
+        r.reason = "best " + what + ": not confirmed";
+      else if (cg < o.min_gain)
+        r.reason = "best " + what + ": gain below --min-gain " + pct(o.min_gain) + " points";
+      else if (!(r.confirm.p < o.alpha))
+        r.reason = "best " + what + ": not significant at alpha " + pval(o.alpha);
+      else
+        r.chosen = true, r.reason = what + " < alpha " + pval(o.alpha);
+    }
+  }
   return res;
+}
+
+std::uint64_t confirm_seed(std::uint64_t training_seed) {
+  // A fixed key: the confirmation kicks never coincide with the training kicks of this seed.
+  return Rng::derive(training_seed, name_key("learn-initial confirmation")).next();
 }
 
 std::string learned_file_name(const std::string& opponent) {
@@ -320,12 +400,20 @@ std::string learned_file_text(const LearnResult& r, const OpponentLearnResult& o
   for (const auto& e : r.config.value("opponents", json::array()))
     if (e.value("name", "") == o.opponent) hash = e.value("hash", "");
   std::string desc = std::string(kLearnedMark) + " (seed " + std::to_string(r.config.value("seed", 0ull)) + ", " +
-                     std::to_string(o.planner.total()) + " " + r.config.value("mode", std::string("?")) +
-                     " kicks per action, rules " + r.config.value("rules", std::string("?")) + ", model hash " + hash +
-                     "): " + b.action.describe() + " " + rate_text(b.counts) + " vs planner " + rate_text(o.planner) +
-                     "; " + std::to_string(b.wins) + " kicks won, " + std::to_string(b.losses) +
-                     " lost; exact one-sided McNemar p = " + pval(b.p) + ", x " + std::to_string(o.candidates.size()) +
-                     " candidates (Bonferroni) = " + pval(b.p_adjusted) + ".";
+                     r.config.value("mode", std::string("?")) + " mode, rules " +
+                     r.config.value("rules", std::string("?")) + ", model hash " + hash + "). Screen (" +
+                     std::to_string(o.candidates.size()) + " candidates x " + std::to_string(o.planner.total()) +
+                     " kicks): " + b.action.describe() + " " + rate_text(b.counts) + " vs planner " +
+                     rate_text(o.planner) + ", " + std::to_string(b.wins) + " kicks won / " + std::to_string(b.losses) +
+                     " lost";
+  if (o.confirmed)
+    desc += ". Confirmation (" + std::to_string(o.confirm.counts.total()) + " fresh kicks, seed " +
+            std::to_string(r.config["learner"].value("confirm_seed", 0ull)) + "): " + rate_text(o.confirm.counts) +
+            " vs planner " + rate_text(o.confirm_planner) + ", " + std::to_string(o.confirm.wins) + " won / " +
+            std::to_string(o.confirm.losses) + " lost, exact one-sided McNemar p = " + pval(o.confirm.p) + ".";
+  else
+    desc += "; exact one-sided McNemar p = " + pval(b.p) + ", x " + std::to_string(o.candidates.size()) +
+            " candidates (Bonferroni) = " + pval(b.p_adjusted) + ".";
   nlohmann::ordered_json j;
   j["name"] = o.opponent;
   j["description"] = desc;
@@ -389,6 +477,16 @@ std::string format_learn_table(const LearnResult& r) {
     row(o.opponent, "planner", o.planner, nullptr);
     for (const auto& c : o.candidates) row("", c.action.describe(), c.counts, &c);
   }
+  bool any = false;
+  for (const auto& o : r.opponents) any |= o.confirmed;
+  if (any) {
+    out += "\nconfirmation (fresh kicks, the screen's best candidate only; p not multiplied):\n";
+    for (const auto& o : r.opponents) {
+      if (!o.confirmed) continue;
+      row(o.opponent, "planner", o.confirm_planner, nullptr);
+      row("", o.confirm.action.describe(), o.confirm.counts, &o.confirm);
+    }
+  }
   out += "\n";
   for (const auto& o : r.opponents) {
     if (o.chosen)
@@ -416,6 +514,14 @@ json learn_result_json(const LearnResult& r) {
               {"candidates", cs},
               {"chosen", o.chosen},
               {"reason", o.reason}};
+    if (o.confirmed)
+      e["confirmation"] = {{"action", action_json(o.confirm.action)},
+                           {"planner", {{"kicks", o.confirm_planner.total()}, {"goals", o.confirm_planner.goals()}}},
+                           {"kicks", o.confirm.counts.total()},
+                           {"goals", o.confirm.counts.goals()},
+                           {"won", o.confirm.wins},
+                           {"lost", o.confirm.losses},
+                           {"p", o.confirm.p}};
     if (o.chosen) e["initial_action"] = action_json(o.candidates[static_cast<std::size_t>(o.best)].action);
     opps.push_back(e);
   }

@@ -9,12 +9,18 @@
 // Statistics: the planner and planner+initial share each kick's restart, scene and kick seed
 // (Policy::seed_name), so the comparison is PAIRED. The test is the exact one-sided McNemar
 // (sign) test on the discordant kicks (candidate scores and the planner does not: b; the
-// reverse: c; under "no gain" b ~ Bin(b + c, 1/2)), Bonferroni-corrected for the number of
-// candidates tried per opponent (the best of K is picked, so its raw p is optimistic).
-// A candidate is written only if it has the most goals, gains >= min_gain and its corrected
-// p < alpha. Wilson 95 % intervals are shown for every rate.
+// reverse: c; under "no gain" b ~ Bin(b + c, 1/2)).
+// Two stages (default): the screen (all candidates, `kicks` each) only SELECTS the candidate
+// with the most goals; a confirmation batch of `confirm_kicks` fresh kicks (a seed derived from
+// the training seed: other restarts, other kick seeds) plays the planner and that candidate
+// again, and the candidate is written only if it gains >= min_gain there with p < alpha. The
+// selection never sees the confirmation kicks, so no multiplicity correction is needed and the
+// confirmation's gain is an unbiased estimate (the best of K screened is optimistic).
+// With confirm_kicks == 0 the screen decides alone, its p Bonferroni-corrected (x K candidates).
+// Wilson 95 % intervals are shown for every rate.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +43,9 @@ struct LearnOptions {
   unsigned roles = 4;      // default set: pass and lob to the `roles` most common receiving roles
   double alpha = 0.05;     // family-wise significance level per opponent (Bonferroni over candidates)
   double min_gain = 0.0;   // [1] minimum goal-rate gain over the plain planner (0.02 = 2 points)
+  // Kicks per opponent of the confirmation stage (planner and the screen's best candidate);
+  // unset: the same as batch.kicks; 0: no confirmation (Bonferroni on the screen).
+  std::optional<std::uint32_t> confirm_kicks;
   std::string output_dir;  // where OPPONENT.json files go (empty: nothing written)
 };
 
@@ -66,6 +75,11 @@ struct OpponentLearnResult {
   OutcomeCounts planner;
   std::vector<CandidateResult> candidates;  // in candidate order
   int best = -1;                            // most goals (ties: lower p, then order); -1 if none
+  // The confirmation of `best` on fresh kicks (confirmed == false: not run, because there was
+  // no screen gain or confirm_kicks == 0).
+  bool confirmed = false;
+  OutcomeCounts confirm_planner;
+  CandidateResult confirm;                  // p_adjusted == p (one pre-selected candidate)
   bool chosen = false;                      // best passes the gain and significance test
   std::string reason;                       // why (not) chosen, one line
   std::string file;                         // written file, if any
@@ -80,7 +94,11 @@ struct LearnResult {
 // (make_kick_simulator with make_kick_settings: --fast or the full chain). Tests inject fakes.
 using SimulatorMaker = std::function<SimulatorFactory(const BatchConfig&)>;
 
-// Plays the batches (1 + candidates, each over every opponent, through run_batch) and decides.
+// The seed of the confirmation batch for a training seed (differs from it).
+std::uint64_t confirm_seed(std::uint64_t training_seed);
+
+// Plays the batches (1 + candidates, each over every opponent, through run_batch; then one
+// confirmation batch over the opponents with a screen gain) and decides.
 // Deterministic for a seed: the result does not depend on threads or scheduling.
 // Writes nothing; see write_learned.
 LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& make = {});

@@ -57,10 +57,13 @@ class FakeSimulator : public KickSimulator {
   nlohmann::json initial_;
 };
 
-SimulatorMaker fake(FakeSimulator::Table t) {
-  return [t](const BatchConfig& c) -> SimulatorFactory {
+// only_seed: the table holds only for batches of that seed (elsewhere every action is the
+// planner's 10 %): a "gain" that exists in the training kicks alone.
+SimulatorMaker fake(FakeSimulator::Table t, std::optional<std::uint64_t> only_seed = {}) {
+  return [t, only_seed](const BatchConfig& c) -> SimulatorFactory {
     nlohmann::json ia = c.extra.contains("initial_actions") ? c.extra["initial_actions"] : nlohmann::json::object();
-    return [t, ia] { return std::make_unique<FakeSimulator>(t, ia); };
+    FakeSimulator::Table tt = only_seed && c.seed != *only_seed ? FakeSimulator::Table{} : t;
+    return [tt, ia] { return std::make_unique<FakeSimulator>(tt, ia); };
   };
 }
 
@@ -157,9 +160,17 @@ TEST(EvalLearnInitial, PicksTheClearlyBetterActionOnlyWhereThereIsAGap) {
   EXPECT_LT(lob.p_adjusted, 1e-6);
   EXPECT_NEAR(lob.p_adjusted, 4 * lob.p, 1e-15);
   EXPECT_LT(z.candidates[1].counts.goals(), z.planner.goals() + 1);  // shoot never beats it
+  // Confirmed on fresh kicks (another seed, so other kicks than the screen's).
+  ASSERT_TRUE(z.confirmed);
+  EXPECT_EQ(z.confirm.action.describe(), "lob");
+  EXPECT_EQ(z.confirm.counts.total(), 120u);
+  EXPECT_GT(z.confirm.counts.goals(), z.confirm_planner.goals() + 20);
+  EXPECT_LT(z.confirm.p, 1e-6);
+  EXPECT_NE(z.confirm.counts.goals(), lob.counts.goals()) << "the confirmation replayed the screen's kicks";
   const auto& w = r.opponents[1];
   EXPECT_EQ(w.opponent, "wall-heavy");
   EXPECT_FALSE(w.chosen) << w.reason;
+  EXPECT_FALSE(w.confirmed) << "no screen gain, nothing to confirm";
   for (const auto& c : w.candidates) EXPECT_EQ(c.counts.goals(), w.planner.goals());
 
   std::string dir = temp_dir("gap");
@@ -188,13 +199,21 @@ TEST(EvalLearnInitial, PicksTheClearlyBetterActionOnlyWhereThereIsAGap) {
 TEST(EvalLearnInitial, ASmallGainIsNotSignificantAndAMarginCanBeRequired) {
   // 13 % vs 10 % over 100 kicks: the best candidate, but far from significant.
   FakeSimulator::Table t = {{"zonal", {{"lob", 0.13}}}};
-  LearnResult r = learn_initial_actions(options(100, {"lob", "pass"}), fake(t));
+  auto o = options(100, {"lob", "pass"});
+  o.confirm_kicks = 0;  // the screen alone, Bonferroni x 2
+  LearnResult r = learn_initial_actions(o, fake(t));
   EXPECT_EQ(r.opponents[0].best, 0);
+  EXPECT_GT(r.opponents[0].candidates[0].counts.goals(), r.opponents[0].planner.goals());
+  EXPECT_FALSE(r.opponents[0].confirmed);
   EXPECT_FALSE(r.opponents[0].chosen) << r.opponents[0].reason;
   EXPECT_NE(r.opponents[0].reason.find("not significant"), std::string::npos);
+  o.confirm_kicks.reset();  // with the confirmation (100 fresh kicks): still not significant
+  r = learn_initial_actions(o, fake(t));
+  EXPECT_TRUE(r.opponents[0].confirmed);
+  EXPECT_FALSE(r.opponents[0].chosen) << r.opponents[0].reason;
   // A clear gain that is smaller than --min-gain is refused too.
   t = {{"zonal", {{"lob", 0.5}}}};
-  auto o = options(100, {"lob"});
+  o = options(100, {"lob"});
   o.min_gain = 0.6;
   r = learn_initial_actions(o, fake(t));
   EXPECT_FALSE(r.opponents[0].chosen);
@@ -228,6 +247,29 @@ TEST(EvalLearnInitial, NoGapWritesNothingAndRemovesOnlyItsOwnStaleFile) {
   write_learned(r, dir);
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
+}
+
+TEST(EvalLearnInitial, TheConfirmationRejectsAGainOfTheTrainingKicksOnly) {
+  // lob scores 50 % in the training seed's kicks only: the screen picks it, fresh kicks show
+  // no gain, so nothing is chosen. Without the confirmation the screen alone is fooled.
+  FakeSimulator::Table t = {{"zonal", {{"lob", 0.5}}}};
+  auto o = options(100, {"lob", "pass"});
+  ASSERT_NE(confirm_seed(o.batch.seed), o.batch.seed);
+  LearnResult r = learn_initial_actions(o, fake(t, o.batch.seed));
+  const auto& z = r.opponents[0];
+  EXPECT_EQ(z.best, 0);
+  EXPECT_LT(z.candidates[0].p_adjusted, 1e-6);  // a "clear" screen gain
+  ASSERT_TRUE(z.confirmed);
+  EXPECT_EQ(z.confirm.counts.goals(), z.confirm_planner.goals());
+  EXPECT_FALSE(z.chosen) << z.reason;
+  EXPECT_NE(z.reason.find("not confirmed"), std::string::npos) << z.reason;
+  EXPECT_EQ(r.config["learner"]["confirm_kicks"], 100);
+  o.confirm_kicks = 0;
+  EXPECT_TRUE(learn_initial_actions(o, fake(t, o.batch.seed)).opponents[0].chosen);
+  o.confirm_kicks = 30;  // its own size
+  r = learn_initial_actions(o, fake(t));
+  EXPECT_EQ(r.opponents[0].confirm.counts.total(), 30u);
+  EXPECT_EQ(r.opponents[0].confirm_planner.total(), 30u);
 }
 
 TEST(EvalLearnInitial, OutputDirectoryThatIsAFileIsAnError) {

@@ -16,6 +16,8 @@ Command add_learn_initial(CLI::App& parent) {
     eval::LearnOptions learn;
     std::string candidates;
     std::string json;
+    std::uint32_t confirm_kicks = 0;
+    CLI::Option* confirm = nullptr;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -49,6 +51,10 @@ Command add_learn_initial(CLI::App& parent) {
       ->capture_default_str();
   c.app->add_option("--min-gain", l.min_gain, "Minimum goal-rate gain over the planner (0.02 = 2 points)")
       ->capture_default_str();
+  opt->confirm = c.app->add_option("--confirm-kicks", opt->confirm_kicks,
+                                   "Fresh kicks per opponent that confirm the screen's best candidate against the "
+                                   "planner (default: --kicks; 0: decide on the screen, Bonferroni over the candidates)")
+                      ->check(CLI::Range(0u, 10000000u));
   c.app->add_option("--seed", b.seed, "Training seed (evaluate on another one)")->capture_default_str();
   c.app->add_option("--rules", b.rules, "Rule set: 2017, div-a, div-b")->capture_default_str();
   c.app->add_option("--restarts", b.restarts, "Restart-position distribution (JSON; default: a realistic mix)")
@@ -69,10 +75,12 @@ Command add_learn_initial(CLI::App& parent) {
       "Examples:\n"
       "  ssl-evaluate learn-initial --fast --kicks 200 --seed 1 -o learned/\n"
       "  ssl-evaluate run --fast --kicks 1000 --seed 2017 --policy planner --initial-action learned/*.json\n"
-      "  ssl-evaluate learn-initial --opponents builtin:zonal --candidates lob,pass:far-post,shoot -o learned/\n");
+      "  ssl-evaluate learn-initial --opponents builtin:zonal --candidates lob,pass:far-post,shoot -o learned/\n"
+      "  ssl-evaluate learn-initial --fast --kicks 400 --confirm-kicks 1000 --alpha 0.01 -o learned/\n");
   c.run = [opt] {
     auto& lo = opt->learn;
     lo.candidates.clear();
+    if (opt->confirm->count()) lo.confirm_kicks = opt->confirm_kicks;
     if (!opt->candidates.empty()) {
       std::size_t start = 0;
       for (;;) {
