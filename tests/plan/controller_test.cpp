@@ -219,3 +219,17 @@ TEST(PlanController, NoRefereeMeansStandStill) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlanController, NeverPlansADribbleItCannotExecute) {
+  // The controller has no dribbling skill (ControllerOptions::plan_dribbles = false): no plan it
+  // emits may contain a Dribble step (branch names are plain strings in the serialized plans).
+  for (const RuleSet& rules : {RuleSet::division_b(), RuleSet::division_a()}) {
+    Trace r = run(rules, false);
+    ASSERT_FALSE(r.log.empty());
+    for (const auto& s : r.log) EXPECT_EQ(s.find("Dribble("), std::string::npos);
+  }
+}
+
+}  // namespace

@@ -382,3 +382,79 @@ TEST(PlanOpponent, ShippedOpponentFilesLoadAndLeaveRoutinesToChoose) {
   EXPECT_FALSE(p.allowed(book.routines[static_cast<std::size_t>(book.find("corner-late-runner"))]));
 }
 }  // namespace
+
+namespace {
+
+// A received ball in play: the holder at (3.0, 0.8) faces away from the goal and has to turn.
+FkState held_ball(const Field& f, double chaser_dist) {
+  FkState s;
+  s.in_play = true;
+  s.passes = 1;
+  s.n_ours = 2;
+  s.ours[0] = fk_test::bot(-f.half_length() + 0.2, 0, 0);
+  s.ours[1] = fk_test::bot(3.0, 0.8, 1, kPi);
+  s.ball = Vec2(3.0 - 0.0965, 0.8);
+  s.holder = 1;
+  s.place_kicker = -1;
+  s.aim = kPi;
+  s.aimed = true;
+  s.n_theirs = 2;
+  // The goalie on the ball-goal bisector, 0.3 m deep (where it stays while the ball is held).
+  Vec2 goal(f.half_length(), 0);
+  s.theirs[0] = fk_test::bot(goal.x() + (s.ball - goal).normalized().x() * 0.3, (s.ball - goal).normalized().y() * 0.3, 0);
+  s.theirs[1] = fk_test::bot(s.ball.x() - chaser_dist, s.ball.y() + 0.1, 1);
+  s.goalie_theirs = 0;
+  s.t = 4.0;
+  return s;
+}
+
+TEST(PlanFreeKick, AHeldBallIsLostToAChaserWhileTheHolderTurns) {
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  OpponentConfig opp;
+  const Field& f = rules.field;
+  auto race = [&](bool tackle, double chaser) {
+    SearchOptions so;
+    so.tackle = tackle;
+    FreeKickDomain dom(book, opp, rules, so);
+    FkState s = held_ball(f, chaser);
+    dom.prepare(s, 0);
+    EXPECT_FALSE(dom.contexts().empty());
+    Action shoot{kShoot, FreeKickDomain::pack(kShoot, 0, 0 * 4 + 0)};  // far post side, 6.5 m/s
+    return dom.race_of(shoot, s);
+  };
+  RaceResult near_off = race(false, 0.35), near_on = race(true, 0.35);
+  RaceResult far_off = race(false, 2.5), far_on = race(true, 2.5);
+  // 0.35 m away: the chaser (0.2 s reaction) is at the ball before the half-turn (~0.7 s) ends.
+  EXPECT_LT(near_on.p_success, 0.6 * near_off.p_success);
+  EXPECT_GT(near_on.p_intercepted, near_off.p_intercepted + 0.1);
+  // 2.5 m away it cannot get there in time: nearly the same shot.
+  EXPECT_GT(far_on.p_success, 0.85 * far_off.p_success);
+  EXPECT_NEAR(near_on.p_success + near_on.p_intercepted + near_on.p_out + near_on.p_loose, 1.0, 1e-6);
+}
+
+TEST(PlanFreeKick, OneTouchValueCountsTheExecutionShare) {
+  // redirect_execution scales the one-touch goal chance (the rest is a lost ball).
+  Env e("div-b");
+  FkState s = corner_state(e.rules.field);
+  auto best_redirect = [&](double ex) {
+    RaceParams rp;
+    rp.redirect_execution = ex;
+    FreeKickDomain dom(e.book, e.opp, e.rules, SearchOptions{}, rp);
+    dom.prepare(s, 0);
+    double best = 0;
+    std::vector<Action> kids;
+    for (std::size_t c = 0; c < dom.contexts().size(); ++c) {
+      kids.clear();
+      dom.children({kRoutine, FreeKickDomain::pack(kRoutine, static_cast<int>(c), 0)}, s, kids);
+      for (const Action& a : kids)
+        if (FreeKickDomain::is_redirect(a) && dom.active(a, s)) best = std::max(best, dom.race_of(a, s).p_success);
+    }
+    return best;
+  };
+  double full = best_redirect(1.0), share = best_redirect(0.4);
+  ASSERT_GT(full, 0.01);
+  EXPECT_NEAR(share, 0.4 * full, 1e-9);
+}
+
+}  // namespace

@@ -107,3 +107,30 @@ TEST(PlanSkills, RobotFrameConversion) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlanSkills, RedirectAimsForItsOwnVelocityAndArmsOnlyWhenAimed) {
+  // The ball leaves with the robot's velocity added: a robot sliding sideways at 1 m/s must
+  // point its kicker off the target line so that the sum heads at the target.
+  SkillParams p;
+  BallParams prm;
+  BallTrajectory traj(FlatBall::kicked({0, 0}, {3.5, 0}, prm));
+  const Vec2 target(4.5, 0);
+  const double speed = 7.5;
+  Robot r = at(2.0, 0.0, 0.0);
+  r.vel = Vec2(0, 1.0);
+  const double want = angle_of(Vec2(speed, 0) - r.vel);  // about -0.13 rad
+  SkillCommand off = redirect(r, traj, target, speed, {}, p);
+  EXPECT_LT(off.motion.angular, 0) << "turns towards the compensated heading";
+  EXPECT_EQ(off.kick, KickType::kNone) << "facing the target itself is 0.13 rad off: not armed";
+  r.theta = want;
+  SkillCommand on = redirect(r, traj, target, speed, {}, p);
+  ASSERT_EQ(on.kick, KickType::kFlat);
+  EXPECT_LE(on.kick_speed, speed + 1e-9) << "never commanded above the planned ball speed";
+  // What lib/sim launches: robot velocity + kicker heading x kicker speed.
+  Vec2 ball = r.vel + unit(r.theta) * on.kick_speed;
+  EXPECT_LT(std::abs(wrap_angle(angle_of(ball) - angle_of(target - r.pos))), 0.03);
+}
+
+}  // namespace
