@@ -14,33 +14,11 @@ KickDetector::Camera& KickDetector::camera(std::uint32_t id) {
 }
 
 void KickDetector::reset() {
-  for (auto& c : cams_) c.n = 0, c.cand.active = false;
+  for (auto& c : cams_) c.n = 0, c.cand.active = false, c.contact.active = false;
 }
 
-bool KickDetector::deviates(const Camera& c, const Sample& before, const Sample& now) {
-  if (p_.min_deviation <= 0) return true;
-  // Least-squares line through the detections up to `before`.
-  double st = 0, stt = 0;
-  Vec2 sp = Vec2::Zero(), stp = Vec2::Zero();
-  int m = 0;
-  for (int i = 0; i < c.n; ++i) {
-    const Sample& q = c.hist[i];
-    if (q.t > before.t + 1e-9 || q.t < before.t - p_.pre_window) continue;
-    const double x = q.t - before.t;
-    st += x, stt += x * x, sp += q.pos, stp += x * q.pos, ++m;
-  }
-  if (m < p_.pre_samples) return true;  // too little history: the other validators decide
-  const double den = m * stt - st * st;
-  const Vec2 v = den > 1e-12 ? Vec2((m * stp - st * sp) / den) : Vec2::Zero();
-  const Vec2 p0 = (sp - v * st) / m;  // fitted position at before.t
-  if ((now.pos - (p0 + v * (now.t - before.t))).norm() > p_.min_deviation) return true;
-  ++s_.no_deviation;
-  return false;
-}
-
-KickEvent KickDetector::make_event(const Camera& c, const Sample& prev, const Sample& now, std::uint32_t cam,
+KickEvent KickDetector::make_event(const Candidate& k, const Sample& prev, const Sample& now, std::uint32_t cam,
                                    bool pair_has_kick) const {
-  const Candidate& k = c.cand;
   KickEvent e;
   e.t_detect = now.t;
   e.team = k.team;
@@ -90,6 +68,120 @@ KickEvent KickDetector::make_event(const Camera& c, const Sample& prev, const Sa
   return e;
 }
 
+bool KickDetector::pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v) const {
+  // Least-squares line through the detections up to `before`.
+  double st = 0, stt = 0;
+  Vec2 sp = Vec2::Zero(), stp = Vec2::Zero();
+  int m = 0;
+  for (int i = 0; i < c.n; ++i) {
+    const Sample& q = c.hist[i];
+    if (q.t > before.t + 1e-9 || q.t < before.t - p_.pre_window) continue;
+    const double x = q.t - before.t;
+    st += x, stt += x * x, sp += q.pos, stp += x * q.pos, ++m;
+  }
+  if (m < p_.pre_samples) return false;
+  const double den = m * stt - st * st;
+  *v = den > 1e-12 ? Vec2((m * stp - st * sp) / den) : Vec2::Zero();
+  *p0 = (sp - *v * st) / m;  // fitted position at before.t
+  return true;
+}
+
+bool KickDetector::deviates(const Camera& c, const Sample& before, const Sample& now) {
+  if (p_.min_deviation <= 0) return true;
+  Vec2 p0, v;
+  if (!pre_fit(c, before, &p0, &v)) return true;  // too little history: the other validators decide
+  if ((now.pos - (p0 + v * (now.t - before.t))).norm() > p_.min_deviation) return true;
+  ++s_.no_deviation;
+  return false;
+}
+
+std::optional<KickEvent> KickDetector::observe_release(Camera& c, const Sample& now,
+                                                       const std::vector<FusedRobot>& robots) {
+  Contact& ct = c.contact;
+  auto robot_at = [&](const FusedRobot& r) { return Vec2(r.state.pos + r.state.vel * (now.t - r.state.t)); };
+  // Anchor the cue at the robot nearest to the ball, if any is within contact_dist.
+  auto anchor = [&](const FusedRobot& r, double d) {
+    ct.active = true;
+    ct.k.team = r.team;
+    ct.k.id = r.id;
+    ct.k.robot_t = now.t;
+    ct.k.robot_pos = robot_at(r);
+    ct.k.robot_vel = r.state.vel;
+    ct.k.robot_heading = r.state.orientation + r.state.omega * (now.t - r.state.t);
+    ct.k.has_heading = r.state.has_orientation;
+    ct.k.before = now;
+    ct.d0 = ct.d_last = d;
+    ct.n_after = 0;
+  };
+  auto find_anchor = [&]() {
+    ct.active = false;
+    int best = -1;
+    double bd = p_.contact_dist;
+    for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
+      const double d = (now.pos - robot_at(robots[i])).norm();
+      if (d < bd) bd = d, best = i;
+    }
+    if (best >= 0) anchor(robots[best], bd);
+  };
+  if (!ct.active) {
+    find_anchor();
+    return std::nullopt;
+  }
+  const FusedRobot* r = nullptr;
+  for (const auto& o : robots)
+    if (o.team == ct.k.team && o.id == ct.k.id) r = &o;
+  if (!r) {
+    find_anchor();
+    return std::nullopt;
+  }
+  const Vec2 rp = robot_at(*r);
+  const double d = (now.pos - rp).norm();
+  if (ct.n_after == 0 && std::abs(d - ct.d0) < p_.release_settle) {
+    // Still at the robot: the contact distance is a running mean (the newest
+    // sample's distance would drift to the noise minimum).
+    const double d0 = ct.d0 + 0.3 * (d - ct.d0);
+    anchor(*r, d);
+    ct.d0 = d0;
+    return std::nullopt;
+  }
+  if (d < ct.d0) {
+    if (d < p_.contact_dist) anchor(*r, d);  // closer than before: not leaving, start over here
+    else find_anchor();
+    return std::nullopt;
+  }
+  if (d < ct.d_last - p_.release_step_tol || now.t - ct.k.before.t > p_.release_window) {
+    find_anchor();  // not leaving steadily: start over from this sample
+    return std::nullopt;
+  }
+  ++ct.n_after;
+  ct.d_last = d;
+  if (ct.n_after < p_.release_samples) return std::nullopt;
+  const Sample& rest = ct.k.before;
+  const double span = now.t - rest.t;
+  const Vec2 over_ground = (now.pos - rest.pos) / span;
+  // Displacement relative to the robot (its own estimate at both times) against
+  // the contact normal (robot centre to the ball at contact): a reflection off the
+  // hull or a push by the front sends the ball out along it.
+  const Vec2 rel_move = (now.pos - rp) - (rest.pos - ct.k.robot_pos);
+  const Vec2 normal = rest.pos - ct.k.robot_pos;
+  const double ang = std::abs(wrap_angle(angle_of(rel_move) - angle_of(normal)));
+  const bool ok = (d - ct.d0) / span > p_.release_speed && over_ground.norm() > p_.release_min_ball_speed &&
+                  over_ground.norm() < p_.max_speed && ang < p_.release_max_angle &&
+                  now.t - last_kick_ >= p_.min_interval && rest.t - last_kick_ > p_.release_quiet;
+  // A launch: along the normal the ball leaves faster over ground than it came
+  // (a robot braking with the ball, or driving off it, lets it go at its old speed).
+  Vec2 p_in, v_in;
+  const Vec2 nh = normal.norm() > 1e-6 ? Vec2(normal.normalized()) : Vec2::UnitX();
+  const bool gained = pre_fit(c, rest, &p_in, &v_in) && (over_ground - v_in).dot(nh) > p_.release_min_gain;
+  if (!ok || !gained || !deviates(c, rest, now)) return std::nullopt;  // keep watching until the window closes
+  KickEvent e = make_event(ct.k, c.hist[c.n - 1], now, c.id, false);
+  last_kick_ = e.t_kick;
+  ++s_.kicks;
+  ++s_.releases;
+  ct.active = false;
+  return e;
+}
+
 std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, const Vec2& pos,
                                                const std::vector<FusedRobot>& robots) {
   Camera& c = camera(cam_id);
@@ -97,6 +189,7 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
     if (t <= c.hist[c.n - 1].t) return std::nullopt;  // out of order or duplicate
     c.n = 0;                                            // gap: pairs no longer mean anything
     c.cand.active = false;
+    c.contact.active = false;
   }
   const Sample now{t, pos};
   std::optional<KickEvent> result;
@@ -128,7 +221,7 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
       if (vr.norm() > p_.confirm_speed && v.norm() < p_.max_speed && ang < p_.max_angle && away &&
           travel > p_.min_travel && deviates(c, k.before, now)) {
         if (now.t - last_kick_ >= p_.min_interval) {
-          result = make_event(c, prev, now, cam_id, false);
+          result = make_event(c.cand, prev, now, cam_id, false);
           last_kick_ = result->t_kick;
           ++s_.kicks;
         }
@@ -181,9 +274,8 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
               if (two_pairs) k.before = pp;
             }
           }
-          // Otherwise (or if the ball has not left its motion yet) the next pair confirms.
           if ((sp > p_.instant_speed || two_pairs) && deviates(c, k.before, now)) {
-            result = make_event(c, prev, now, cam_id, !two_pairs);
+            result = make_event(c.cand, prev, now, cam_id, !two_pairs);
             last_kick_ = result->t_kick;
             ++s_.kicks;
             k.active = false;
@@ -192,6 +284,8 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
       }
     }
   }
+  // The release cue only for kicks the pair rules did not take.
+  if (p_.release && c.n > 0 && !result) result = observe_release(c, now, robots);
   // Push into the short history.
   if (c.n == static_cast<int>(c.hist.size())) {
     std::rotate(c.hist.begin(), c.hist.begin() + 1, c.hist.end());
@@ -200,7 +294,7 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
   c.hist[c.n++] = now;
   if (result) {
     // Other cameras' candidates for this kick are obsolete.
-    for (auto& o : cams_) o.cand.active = false;
+    for (auto& o : cams_) o.cand.active = false, o.contact.active = false;
   }
   return result;
 }

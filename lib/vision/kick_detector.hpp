@@ -10,8 +10,20 @@
 // speed, direction consistency, distance to the kicker increasing, below the
 // outlier speed). A strong candidate (> instant_speed) fires at once. The kick
 // time and position are back-tracked along the post-kick line to the kicker's
-// front (robot centre + front_offset along its heading). No kick fires unless the
-// ball also left its own pre-kick motion over ground (min_deviation).
+// front (robot centre + front_offset along its heading).
+//
+// Second cue ("contact"), for balls a robot's body launches (a robot driving
+// into the ball with its hull or front corner, a soft kick from a fast robot):
+// there the ball leaves only a little faster than the robot and the pair rules'
+// directions relative to the robot are too noisy. The ball was within
+// contact_dist of a robot (any side), and then its distance to that robot grows
+// on every one of the next release_samples detections, at a mean rate above
+// release_speed, along the contact normal (robot centre to ball) within
+// release_max_angle, with the ball moving over ground faster than
+// release_min_ball_speed and faster along the normal than before the contact by
+// release_min_gain (a launch, not a release); not within release_quiet after a kick (the ball still
+// leaving its kicker is that kick), and only if the ball left its own motion
+// (min_deviation).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -39,15 +51,27 @@ struct KickDetectorParams {
   double two_pair_speed = 0.3;   // ... and the earlier pair moved away at least this fast [m/s]
   double max_backtrack = 0.05;   // the kick time is at most this before the first moving sample [s]
   // A kick changes the ball's motion over ground. Before any kick fires, the newest
-  // detection must lie at least min_deviation off the ball's motion before the kick
-  // (a line fit through this camera's detections up to the candidate's pre-kick
-  // sample, at least pre_samples within pre_window; with less history this check
-  // is skipped). It rejects a robot driving away from a resting ball and a ball
-  // rolling past a robot: the ball moves relative to the robot, but not differently
-  // over ground. At 3 mm noise the extrapolation 2-3 frames ahead errs ~5 mm per axis.
-  double min_deviation = 0.02;   // [m], 0 = off
+  // detection must lie at least min_deviation off the ball's pre-kick motion (a line
+  // fit through this camera's detections up to the last one before the kick, at
+  // least pre_samples within pre_window; a resting ball: its position). This rejects
+  // a robot driving off a resting ball and a ball rolling past a robot, where the
+  // ball moves relative to the robot but not differently over ground. At 3 mm noise
+  // the extrapolation error 2-3 frames ahead is ~5 mm per axis.
+  double min_deviation = 0.02;   // [m]
   int pre_samples = 3;           // [1]
   double pre_window = 0.08;      // [s]
+  // Contact cue (see above). Noise at 3 mm over 3 frames gives ~0.12 m/s of
+  // spurious relative speed; release_speed is ~2.5 sigma of that.
+  bool release = true;                // enable the contact cue
+  int release_samples = 3;            // detections after the contact, each further away [1]
+  double release_speed = 0.3;         // mean growth of the ball-robot distance [m/s]
+  double release_settle = 0.006;      // growth below this still counts as at the robot [m]
+  double release_step_tol = 0.002;    // a step may shrink the distance by at most this (noise) [m]
+  double release_min_ball_speed = 0.8;  // ball speed over ground since the contact sample [m/s]
+  double release_max_angle = 0.5;     // displacement relative to the robot vs the contact normal [rad]
+  double release_window = 0.12;       // the separation must be seen within this after contact [s]
+  double release_quiet = 0.15;        // no contact cue for a contact this soon after a kick [s]
+  double release_min_gain = 0.4;      // ball speed along the normal gained over ground vs before contact [m/s]
 };
 
 struct KickEvent {
@@ -64,7 +88,8 @@ struct KickDetectorStats {
   std::uint64_t candidates = 0;
   std::uint64_t kicks = 0;
   std::uint64_t rejected = 0;    // candidates a validator refused
-  std::uint64_t no_deviation = 0;  // would-be kicks held back: the ball kept its motion over ground
+  std::uint64_t releases = 0;    // kicks found by the contact cue (included in kicks)
+  std::uint64_t no_deviation = 0;  // would-be kicks refused: the ball kept its motion over ground
 };
 
 class KickDetector {
@@ -93,17 +118,29 @@ class KickDetector {
     bool has_heading = false;
     Sample before{}, after{};  // the candidate pair
   };
+  // Contact cue state: the ball's last detection at a robot.
+  struct Contact {
+    bool active = false;
+    Candidate k;          // the robot at the contact sample (k.before = that sample)
+    double d0 = 0;        // ball-robot distance at contact [m]
+    double d_last = 0;    // ... at the newest detection [m]
+    int n_after = 0;      // detections since, each further away
+  };
   struct Camera {
     std::uint32_t id = 0;
-    std::array<Sample, 8> hist{};
+    std::array<Sample, 16> hist{};  // release_window + pre_window at 75 Hz
     int n = 0;
     Candidate cand;
+    Contact contact;
   };
   Camera& camera(std::uint32_t id);
-  // Is `now` off the ball's motion up to `before` (see min_deviation)?
-  bool deviates(const Camera& c, const Sample& before, const Sample& now);
-  KickEvent make_event(const Camera& c, const Sample& prev, const Sample& now, std::uint32_t camera,
+  KickEvent make_event(const Candidate& k, const Sample& prev, const Sample& now, std::uint32_t camera,
                        bool pair_has_kick) const;
+  // The newest detection `now` is off the ball's motion before `before` (see min_deviation).
+  bool deviates(const Camera& c, const Sample& before, const Sample& now);
+  // Line fit of this camera's detections up to `before` (position at before.t, velocity).
+  bool pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v) const;
+  std::optional<KickEvent> observe_release(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
 
   KickDetectorParams p_;
   std::vector<Camera> cams_;

@@ -1,5 +1,8 @@
 #include "vision/kick_detector.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
@@ -153,4 +156,104 @@ int false_kicks(double min_deviation) {
 TEST(VisionKickDetector, NoKickWithoutAChangeOverGround) {
   EXPECT_GT(false_kicks(0.0), 5);  // without the check they fire: it is what stops them
   EXPECT_EQ(false_kicks(KickDetectorParams{}.min_deviation), 0);
+}
+
+// Issue 5's remaining misses: a robot dribbling at ~2 m/s kicks softly, the ball
+// leaves only 0.5-0.9 m/s faster than the robot, and at 3 mm noise the pair
+// directions relative to the robot are too poor for the pair rules. The contact
+// cue (ball at the robot, then steadily further away along the contact normal) finds them.
+namespace {
+struct SoftKickResult {
+  int detected = 0, total = 0, wrong_robot = 0, early = 0, releases = 0;
+};
+SoftKickResult soft_kicks_from_fast_robot(bool release) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  SoftKickResult res;
+  for (int trial = 0; trial < 30; ++trial) {
+    Rng rng(500 + trial);
+    KickDetectorParams p;
+    p.release = release;
+    KickDetector det(p);
+    const double v_robot = 1.6 + 0.8 * trial / 29.0;  // 1.6 .. 2.4 m/s
+    const double kick = 0.5 + 0.4 * (trial % 5) / 4.0;  // 0.5 .. 0.9 m/s relative to the robot
+    const double heading = rng.uniform(-3, 3);
+    const Vec2 h = unit(heading);
+    const double t_kick = 1.0 + rng.uniform(0, dt);
+    const Vec2 robot_at_kick(0.2, -0.3);
+    const FlatBall ball = FlatBall::kicked(robot_at_kick + 0.09 * h, (v_robot + kick) * h, m);
+    // A bystander beside the kick point (the kick must not be given to it).
+    FusedRobot other = kicker_at(robot_at_kick + 0.2 * unit(heading + 1.3), heading, 0)[0];
+    other.id = 9;
+    bool found = false;
+    for (double t = 0.6; t < 1.3 && !found; t += dt) {
+      const Vec2 rpos = robot_at_kick + v_robot * (t - t_kick) * h;
+      FusedRobot r = kicker_at(rpos + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)), heading + rng.normal(0, 0.005), t)[0];
+      r.state.vel = v_robot * h + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
+      other.state.t = t;
+      const Vec2 truth = t < t_kick ? Vec2(rpos + 0.09 * h) : ball.pos_at(t - t_kick);
+      if (auto ev = det.observe(0, t, truth + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {other, r})) {
+        res.early += ev->t_detect < t_kick;
+        res.wrong_robot += ev->robot_id != 4u;
+        found = true;
+      }
+    }
+    res.releases += static_cast<int>(det.stats().releases);
+    ++res.total;
+    res.detected += found;
+  }
+  return res;
+}
+}  // namespace
+
+TEST(VisionKickDetector, DetectsSoftKickFromFastRobot) {
+  const SoftKickResult without = soft_kicks_from_fast_robot(false);
+  const SoftKickResult with = soft_kicks_from_fast_robot(true);
+  EXPECT_LE(without.detected, with.total - 5);  // the pair rules alone miss many (measured: see issue-5 note)
+  EXPECT_GE(with.detected, with.total - 3);  // measured 27/30 (the cue wants a 0.4 m/s gain over ground)
+  EXPECT_GT(with.releases, 0);
+  EXPECT_EQ(with.early, 0);
+  EXPECT_EQ(with.wrong_robot, 0);
+}
+
+// The contact cue must not fire when a robot carrying the ball brakes and the
+// ball rolls on, when it backs away from a resting ball, or on a resting ball at
+// a robot's front (3 mm noise).
+TEST(VisionKickDetector, ReleaseCueIgnoresBrakingAndBackingAway) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  int kicks = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Rng rng(700 + trial);
+    KickDetector det(KickDetectorParams{});
+    const double heading = rng.uniform(-3, 3);
+    const Vec2 h = unit(heading);
+    const double t0 = 1.0;
+    const Vec2 r0(0.0, 0.0);
+    const int mode = trial % 3;
+    const double v0 = 1.5 + 0.03 * trial, decel = 3.0;  // braking [m/s, m/s^2]
+    const FlatBall rolling = FlatBall::kicked(r0 + 0.09 * h, v0 * h, m);
+    for (double t = 0.5; t < 2.0; t += dt) {
+      Vec2 rpos, rvel = Vec2::Zero(), truth;
+      if (mode == 0) {  // carrying at v0, braking from t0 to rest; the ball rolls on
+        const double tau = std::clamp(t - t0, 0.0, v0 / decel);
+        rpos = t < t0 ? Vec2(r0 + v0 * (t - t0) * h) : Vec2(r0 + (v0 * tau - 0.5 * decel * tau * tau) * h);
+        rvel = (t < t0 ? v0 : std::max(0.0, v0 - decel * (t - t0))) * h;
+        truth = t < t0 ? Vec2(rpos + 0.09 * h) : rolling.pos_at(t - t0);
+      } else if (mode == 1) {  // backing away from a resting ball at 1 m/s
+        rpos = t < t0 ? r0 : Vec2(r0 - 1.0 * (t - t0) * h);
+        rvel = t < t0 ? Vec2::Zero() : Vec2(-1.0 * h);
+        truth = r0 + 0.09 * h;
+      } else {  // resting at the front
+        rpos = r0;
+        truth = r0 + 0.09 * h;
+      }
+      FusedRobot r = kicker_at(rpos + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)), heading, t)[0];
+      r.state.vel = rvel;
+      const bool kicked = det.observe(0, t, truth + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r}).has_value();
+      EXPECT_FALSE(kicked) << "mode " << mode << " t " << t << " releases " << det.stats().releases;
+      kicks += kicked;
+    }
+  }
+  EXPECT_EQ(kicks, 0);
 }
