@@ -46,8 +46,8 @@ Command add_learn_initial(CLI::App& parent) {
   c.app->add_option("--roles", l.roles, "Default candidates: pass/lob to this many receiving roles")
       ->capture_default_str();
   c.app->add_option("--alpha", l.alpha,
-                    "Significance level per opponent (exact one-sided McNemar on the paired kicks, Bonferroni "
-                    "over the candidates)")
+                    "Significance level per opponent (exact one-sided McNemar on the paired confirmation kicks; "
+                    "with --confirm-kicks 0 on the screen, Bonferroni over the candidates)")
       ->capture_default_str();
   c.app->add_option("--min-gain", l.min_gain, "Minimum goal-rate gain over the planner (0.02 = 2 points)")
       ->capture_default_str();
