@@ -15,6 +15,15 @@ WorldConfig config_b() {
   c.rules = RuleSet::division_b();
   return c;
 }
+// Steps until a kick event (at most max_steps); false if none came.
+bool step_until_kick(World& w, int max_steps) {
+  for (int i = 0; i < max_steps; ++i) {
+    w.step();
+    for (auto& e : w.events())
+      if (e.type == EventType::kKick) return true;
+  }
+  return false;
+}
 }  // namespace
 
 TEST(SimWorld, RollingBallStopsAtTheClosedFormDistance) {
@@ -76,12 +85,7 @@ TEST(SimWorld, FlatKickAtTheCapAndChipTouchdown) {
   SimCommand c;
   c.kick_speed = 10.0;  // above the cap: clamped to the rules' 6.5 m/s
   w.set_command(r, c);
-  bool kicked = false;
-  for (int i = 0; i < 5 && !kicked; ++i) {
-    w.step();
-    for (auto& e : w.events()) kicked |= e.type == EventType::kKick;
-  }
-  ASSERT_TRUE(kicked);
+  ASSERT_TRUE(step_until_kick(w, 5));
   EXPECT_NEAR(w.ball().vel.norm(), 6.5, 0.01);
 
   World w2(config_b());
@@ -128,12 +132,7 @@ TEST(SimWorld, BallKickedByARobotSlidesBeforeItRolls) {
   c.dribbler = 1;
   c.kick_speed = 4.0;
   w.set_command(r, c);
-  bool kicked = false;
-  for (int i = 0; i < 5 && !kicked; ++i) {
-    w.step();
-    for (auto& e : w.events()) kicked |= e.type == EventType::kKick;
-  }
-  ASSERT_TRUE(kicked);
+  ASSERT_TRUE(step_until_kick(w, 5));
   const double kick_speed = w.ball().vel.norm();  // the kicker's 4 m/s plus the robot's own
   w.set_command(r, SimCommand::stop());
   w.step_for(0.05);  // clear of the robot

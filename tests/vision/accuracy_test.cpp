@@ -5,59 +5,13 @@
 // bench-vision.md has the full-length numbers.
 #include <gtest/gtest.h>
 
-#include <iostream>
-
-#include "sim/scenario.hpp"
-#include "ssl_vision_wrapper.pb.h"
-#include "sslkit.pb.h"
-#include "vision/score.hpp"
-#include "vision/vision_filter.hpp"
-#include "vision/world_builder.hpp"
+#include "fuse_and_score.hpp"
 
 using namespace sslkit;
 using namespace sslkit::vision;
+using sslkit::vision::test::fuse_and_score;
 
 namespace {
-
-VisionScore run(const std::vector<std::string>& scenarios, double sigma, std::uint64_t seed, double duration) {
-  sim::GenerateOptions o;
-  o.scenarios = scenarios;
-  o.seed = seed;
-  o.duration = duration;
-  o.camera.count = 8;
-  o.camera.rate = 75;
-  o.camera.sigma_ball = o.camera.sigma_robot = sigma;
-  o.camera.miss_ball = 0.05;
-  o.camera.miss_robot = 0.02;
-  std::vector<SSL_WrapperPacket> packets;
-  std::vector<double> t_recv;
-  ScoreOptions so;
-  std::vector<WorldState> truth;
-  sim::ScenarioSink sink;
-  sink.log = [&](std::int64_t t_ns, int type, const std::string& payload) {
-    if (type != 4) return;
-    packets.emplace_back();
-    packets.back().ParseFromString(payload);
-    t_recv.push_back(static_cast<double>(t_ns) * 1e-9);
-    if (packets.back().has_geometry()) so.cameras.update(packets.back().geometry());
-  };
-  sink.truth = [&](const Envelope& e) { truth.push_back(e.truth()); };
-  sim::generate(o, sink);
-  VisionScorer scorer(so);
-  for (const auto& w : truth) scorer.add_truth(w);
-  VisionParams vp;
-  vp.robots.tracker.sigma_pos = vp.ball.tracker.sigma_pos = std::max(sigma, 0.001);
-  VisionFilter vf(vp);
-  Envelope env;
-  for (std::size_t i = 0; i < packets.size(); ++i) {
-    if (vf.push(packets[i], t_recv[i]) <= 0) continue;
-    build_world_state(vf.snapshot(vf.newest_capture()), vf.field(), vf.model(), {}, env.mutable_world());
-    scorer.add_output(env);
-  }
-  VisionScore s = scorer.finish();
-  std::cout << score_table(s);  // the numbers behind a failure
-  return s;
-}
 
 double rmse(const VisionScore& s, const char* regime) {
   auto it = s.ball.find(regime);
@@ -67,7 +21,7 @@ double rmse(const VisionScore& s, const char* regime) {
 }  // namespace
 
 TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
-  const VisionScore s = run({"static", "moving"}, 0.0015, 11, 8);
+  const VisionScore s = fuse_and_score({"static", "moving"}, 0.0015, 11, 8);
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
   EXPECT_GT(s.robot_pos.n, 10000u);
@@ -79,7 +33,7 @@ TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
 }
 
 TEST(VisionAccuracy, RobotsAtSigma3mm) {
-  const VisionScore s = run({"moving"}, 0.003, 12, 8);
+  const VisionScore s = fuse_and_score({"moving"}, 0.003, 12, 8);
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
   // Bar 3 mm (met on the 5-scenario runs: 2.5 mm, bench-vision.md). This 8 s
@@ -88,7 +42,7 @@ TEST(VisionAccuracy, RobotsAtSigma3mm) {
 }
 
 TEST(VisionAccuracy, KicksAndChips) {
-  const VisionScore s = run({"flat-kicks", "chips"}, 0.0015, 13, 30);
+  const VisionScore s = fuse_and_score({"flat-kicks", "chips"}, 0.0015, 13, 30);
   EXPECT_EQ(s.nan_values, 0u);
   ASSERT_GE(s.kicks_counted, 4u);
   EXPECT_GE(s.kick_recall, 0.85);           // bar 99 %; measured 8/8 here (bench-vision.md)
@@ -102,8 +56,8 @@ TEST(VisionAccuracy, KicksAndChips) {
 // kicker's line, chip_estimator.hpp), on chips only, both noise levels of the bars.
 // Bar 95 % (not met at 3 mm): measured here 10/11 at 1.5 mm, 9/11 at 3 mm (s3-chip.md).
 TEST(VisionAccuracy, ChipsWithinEightFrames) {
-  const VisionScore a = run({"chips"}, 0.0015, 15, 120);
-  const VisionScore b = run({"chips"}, 0.003, 15, 120);
+  const VisionScore a = fuse_and_score({"chips"}, 0.0015, 15, 120);
+  const VisionScore b = fuse_and_score({"chips"}, 0.003, 15, 120);
   ASSERT_GE(a.chips_counted, 5u);
   ASSERT_GE(b.chips_counted, 5u);
   EXPECT_GE(static_cast<double>(a.chips_correct) / static_cast<double>(a.chips_counted), 0.85);
@@ -117,7 +71,7 @@ TEST(VisionAccuracy, ChipsWithinEightFrames) {
 // compared was the two-phase model, on other samples than the chip fit. Seed 4
 // had 2 of 11 flat kicks called chip before (0 after).
 TEST(VisionAccuracy, FlatKicksAreNotCalledChips) {
-  const VisionScore s = run({"flat-kicks", "camera-seams"}, 0.0015, 4, 40);
+  const VisionScore s = fuse_and_score({"flat-kicks", "camera-seams"}, 0.0015, 4, 40);
   ASSERT_GE(s.flats_counted, 8u);
   EXPECT_EQ(s.flats_called_chip, 0u);       // bar <= 1 %
   EXPECT_LT(rmse(s, "rolling"), 0.004);     // bar 3 mm (a false chip spoils it)
