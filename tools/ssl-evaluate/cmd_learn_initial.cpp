@@ -5,7 +5,6 @@
 #include "commands.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
-#include "core/progress.hpp"
 #include "eval/initial_learn.hpp"
 #include "eval/report.hpp"
 
@@ -32,10 +31,7 @@ Command add_learn_initial(CLI::App& parent) {
                     "with a significant gain get one")
       ->type_name("DIR")
       ->required();
-  c.app->add_option("--opponents", b.opponents,
-                    "Defence models: files, directories of *.json, 'builtin' or 'builtin:NAME' "
-                    "(default: the five built-in models)")
-      ->type_name("DIR|FILE...");
+  add_batch_options(*c.app, b, "Truth -> policy -> physics (default: the full chain, as run)");
   c.app->add_option("--kicks", b.kicks, "Training kicks per opponent and action")
       ->check(CLI::Range(1u, 10000000u))
       ->capture_default_str();
@@ -56,21 +52,9 @@ Command add_learn_initial(CLI::App& parent) {
                                    "planner (default: --kicks; 0: decide on the screen, Bonferroni over the candidates)")
                       ->check(CLI::Range(0u, 10000000u));
   c.app->add_option("--seed", b.seed, "Training seed (evaluate on another one)")->capture_default_str();
-  c.app->add_option("--rules", b.rules, "Rule set: 2017, div-a, div-b")->capture_default_str();
-  c.app->add_option("--restarts", b.restarts, "Restart-position distribution (JSON; default: a realistic mix)")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
-  c.app->add_option("--routines", b.routines, "Routine book for the planner (default: the built-in one)")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
-  c.app->add_flag("--fast", b.fast, "Truth -> policy -> physics (default: the full chain, as run)");
-  c.app->add_option("--threads", b.threads, "Worker threads (0: all cores); results do not depend on it")
-      ->capture_default_str();
   c.app->add_option("--json", opt->json, "Every candidate's counts, p-values and the decisions (written atomically)")
       ->type_name("FILE");
   c.app->add_flag("-q,--quiet", opt->quiet, "No table on stdout");
-  c.app->add_flag_callback("--progress", [] { sslkit::Progress::force(true); }, "Show progress even when stderr is not a terminal");
-  c.app->add_flag_callback("--no-progress", [] { sslkit::Progress::force(false); }, "Never show progress");
   c.app->footer(
       "Examples:\n"
       "  ssl-evaluate learn-initial --fast --kicks 200 --seed 1 -o learned/\n"

@@ -4,7 +4,6 @@
 #include "commands.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
-#include "core/progress.hpp"
 #include "eval/batch.hpp"
 #include "eval/full_chain.hpp"
 #include "eval/outputs.hpp"
@@ -21,10 +20,9 @@ Command add_run(CLI::App& parent) {
   Command c;
   c.app = parent.add_subcommand("run", "play free kicks in batch against opponent defence models");
   auto& b = opt->batch;
-  c.app->add_option("--opponents", b.opponents,
-                    "Defence models: files, directories of *.json, 'builtin' or 'builtin:NAME' "
-                    "(default: the five built-in models)")
-      ->type_name("DIR|FILE...");
+  add_batch_options(*c.app, b,
+                    "Truth -> policy -> physics (default: the full chain camera model -> fusion -> policy -> "
+                    "radio codec -> physics)");
   c.app->add_option("--kicks", b.kicks, "Free kicks per opponent and policy")->check(CLI::Range(1u, 10000000u))
       ->capture_default_str();
   c.app->add_option("--policy", b.policies,
@@ -36,26 +34,12 @@ Command add_run(CLI::App& parent) {
                     "adds the policy planner+initial")
       ->type_name("[OPPONENT=]FILE...");
   c.app->add_option("--seed", b.seed, "Seed of every random choice")->capture_default_str();
-  c.app->add_option("--rules", b.rules, "Rule set: 2017, div-a, div-b")->capture_default_str();
-  c.app->add_option("--restarts", b.restarts, "Restart-position distribution (JSON; default: a realistic mix)")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
-  c.app->add_option("--routines", b.routines, "Routine book for the planner (default: the built-in one)")
-      ->type_name("FILE")
-      ->check(CLI::ExistingFile);
-  c.app->add_flag("--fast", b.fast,
-                  "Truth -> policy -> physics (default: the full chain camera model -> fusion -> policy -> "
-                  "radio codec -> physics)");
-  c.app->add_option("--threads", b.threads, "Worker threads (0: all cores); results do not depend on it")
-      ->capture_default_str();
   c.app->add_option("--shard", b.shard, "Play only shard K of N (kick indices i with i % N == K-1); see merge")
       ->type_name("K/N");
   c.app->add_flag("--profile", opt->profile,
                   "Full chain: print the CPU time per kick of each stage (camera model, fusion, policy, radio) "
                   "to stderr");
   opt->out.add_options(*c.app);
-  c.app->add_flag_callback("--progress", [] { sslkit::Progress::force(true); }, "Show progress even when stderr is not a terminal");
-  c.app->add_flag_callback("--no-progress", [] { sslkit::Progress::force(false); }, "Never show progress");
   c.app->footer(
       "Examples:\n"
       "  ssl-evaluate run --kicks 200 --policy primitive,planner --json report.json --svg report.svg\n"

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "eval/batch.hpp"
+
 namespace sslkit::evaluate {
 
 struct Command {
@@ -19,5 +21,9 @@ Command add_fit(CLI::App& parent);       // defence models from logs (evaluation
 Command add_run(CLI::App& parent);       // batch free-kick evaluation (evaluation issue)
 Command add_merge(CLI::App& parent);     // merge --shard reports (evaluation issue)
 Command add_learn_initial(CLI::App& parent);  // per-opponent initial actions (evaluation issue)
+
+// The batch options run and learn-initial share (batch_options.cpp): --opponents, --rules,
+// --restarts, --routines, --fast, --threads, --progress/--no-progress.
+void add_batch_options(CLI::App& app, eval::BatchOptions& b, const char* fast_help);
 
 }  // namespace sslkit::evaluate
