@@ -14,6 +14,8 @@ namespace sslkit::eval {
 
 namespace {
 constexpr double kChipElevation = 0.7853981633974483;  // [rad] 45 deg, the kicker's chip angle
+// [nodes] refinement budget per fused frame in the full chain (fast mode: 250).
+constexpr std::uint64_t kFullChainRefineNodes = 150;
 
 struct PlannerRun {
   std::unique_ptr<plan::Controller> ctl;
@@ -35,7 +37,8 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
       (*initial)[name] =
           plan::OpponentConfig::from_json(nlohmann::json{{"initial_action", a}}, "initial action of " + name).initial;
   const RuleSet rules = cfg.rules;
-  return [book, rules, initial](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
+  const bool full_chain = cfg.mode == "full";
+  return [book, rules, initial, full_chain](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
     plan::OpponentConfig opp;
     opp.name = k.opponent->name;
     if (k.policy->kind == Policy::Kind::kFixed) {
@@ -61,6 +64,9 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     // per frame, so 1000 kicks fit in minutes; the live tool keeps its own.
     co.choice_nodes = 10000;
     co.refine_nodes = 250;
+    // The full chain adds the camera model and fusion (~22 ms per kick) and decides on every
+    // fused frame: a smaller refinement keeps 1000 kicks within a minute on 2 cores.
+    if (full_chain) co.refine_nodes = kFullChainRefineNodes;
     // Our robots' limits as lib/sim gives them (acceleration, braking, 3 m/s).
     co.planner.race.own = MotionLimits{3.0, 6.0, 3.0, 0.0};
     co.skills.limits = co.planner.race.own;
