@@ -115,8 +115,9 @@ double kicker_speed_for(const Vec2& robot_vel, double heading, double elevation,
   Vec2 h = unit(heading) * std::cos(elevation);
   double ve = robot_vel.dot(h);
   double disc = ve * ve - robot_vel.squaredNorm() + speed * speed;
-  if (disc <= 0) return 0.5;
-  return std::max(0.5, -ve + std::sqrt(disc));
+  double s = disc <= 0 ? 0.5 : std::max(0.5, -ve + std::sqrt(disc));
+  // Never above the planned ball speed: the rules' speed cap holds for the command too.
+  return std::min(speed, s);
 }
 
 SkillCommand receive(const Robot& r, const BallTrajectory& ball, const std::vector<Obstacle>& obstacles,
@@ -151,8 +152,7 @@ SkillCommand redirect(const Robot& r, const BallTrajectory& ball, const Vec2& ta
   // 3 x aim_tolerance, 8.6 deg, most one-touch shots from 2-3 m missed the 1 m goal).
   if (std::abs(wrap_angle(face - r.theta)) < p.redirect_tolerance) {
     c.kick = KickType::kFlat;
-    // Never commanded above the planned ball speed (the speed cap holds for the command too).
-    c.kick_speed = std::min(speed, kicker_speed_for(r.vel, r.theta, 0.0, speed));
+    c.kick_speed = kicker_speed_for(r.vel, r.theta, 0.0, speed);
   } else {
     c.dribbler = p.dribbler;
   }
@@ -172,7 +172,7 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
     c.dribbler = 1.0;
     if (std::abs(err) <= p.aim_tolerance) {
       c.kick = type;
-      c.kick_speed = std::min(speed, kicker_speed_for(r.vel, r.theta, elevation, speed));
+      c.kick_speed = kicker_speed_for(r.vel, r.theta, elevation, speed);
     }
     return c;
   }
@@ -190,7 +190,7 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
     if (aim_err <= p.aim_tolerance) {
       c.kick = type;
       // The ball leaves with the robot's velocity added: command the difference.
-      c.kick_speed = std::min(speed, kicker_speed_for(r.vel, r.theta, elevation, speed));
+      c.kick_speed = kicker_speed_for(r.vel, r.theta, elevation, speed);
     }
     return c;
   }

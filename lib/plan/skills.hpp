@@ -83,6 +83,7 @@ SkillCommand kick_ball(const Robot& r, const Vec2& ball, const Vec2& target, dou
 // Kicker speed to command so that the ball leaves a robot moving at `robot_vel` with 3-D
 // speed `speed` in direction `heading` at elevation `elevation` (launch = robot velocity +
 // kicker impulse).
+// Clamped to [min(0.5, speed), speed]: a command never asks for more than the ball speed.
 double kicker_speed_for(const Vec2& robot_vel, double heading, double elevation, double speed);
 
 // The robot holds the ball on its dribbler (ball centre just in front of the flat front).
