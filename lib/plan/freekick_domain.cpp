@@ -361,9 +361,15 @@ void FreeKickDomain::children(const Action& a, const FkState& s, std::vector<Act
       // The per-opponent initial action constrains the place kicker's first action only.
       const bool first = !s.in_play;
       const InitialAction& ia = opp_.initial;
+      // A forced wait means "wait for the formation, then the planner decides": only Position
+      // while the formation is still forming, anything once it stands (or may no longer be
+      // waited for). Before, a forced wait allowed nothing after the formation stood, so the
+      // kick never came (s3-initial: 0 goals, all timeouts).
+      const bool still_forming =
+          first && ia.type == ActionType::kWait && !s.formed && active({kPosition, pack(kPosition, ctx, 0)}, s);
       auto allowed = [&](ActionType t, int receiver) {
         if (!first || !ia.forced()) return true;
-        if (ia.type == ActionType::kWait) return t == ActionType::kWait;
+        if (ia.type == ActionType::kWait) return t == ActionType::kWait || !still_forming;
         if (ia.type != t) return false;
         if (ia.role.empty() || receiver < 0) return true;
         int role = c.role[static_cast<std::size_t>(receiver)];

@@ -32,7 +32,10 @@ struct Rewards {
   double loose = -20;
   double saved = -10;         // shot saved or blocked
   double timeout = -200;      // the restart deadline passed
-  double wait = -20;          // per second spent waiting for the formation (the defence sets up too)
+  // Per second spent waiting for the formation: the defence sets up too, which the planning
+  // model does not play (its opponents move at random). Fitted on seed 1 (s4-value): a routine
+  // that waited was valued ~550 at the command and ~150 at its kick ~2.5 s later (-160 per s).
+  double wait = -150;
 };
 
 struct OpponentConfig {

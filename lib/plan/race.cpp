@@ -57,7 +57,8 @@ double opponents_race(const FkState& s, const std::array<Sample, 32>& smp, int m
     const Robot& o = s.theirs[static_cast<std::size_t>(j)];
     double best = -1e9, best_d = 0;
     int best_i = -1;
-    double bonus = (j == goalie) ? goalie_bonus : 0.0;
+    // cut_margin: the time an opponent needs beyond reaching the path to take the ball.
+    double bonus = ((j == goalie) ? goalie_bonus : 0.0) - p.cut_margin;
     for (int i = 0; i < m; ++i) {
       double dist = std::max(0.0, (smp[static_cast<std::size_t>(i)].p - o.pos).norm() - p.reach);
       double slack = smp[static_cast<std::size_t>(i)].t - quick_time(dist, p.opp) + bonus;
@@ -154,7 +155,7 @@ RaceResult pass_race(const FkState& s, const Kick& k, int receiver, const RacePa
                                                : quick_time((aim - rc.pos).norm(), p.own);
   r.receiver_slack = t_at - t_recv;
   // A chip must also be low enough when it reaches the receiver.
-  double p_recv = traj.touchable_at(t_at) ? sigmoid(r.receiver_slack / p.slack_scale) : 0.2;
+  double p_recv = traj.touchable_at(t_at) ? sigmoid((r.receiver_slack + p.receive_margin) / p.slack_scale) : p.chip_hop_receive;
   if (k.chip) p_recv *= p.chip_receive;
   r.p_success = clear * p_recv;
   double rest = clear * (1 - p_recv);

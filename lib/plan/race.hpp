@@ -27,9 +27,21 @@ struct RaceParams {
                                  // (the dribbler catches only a ball on the ground; in lib/sim
                                  // most chipped passes bounce off or over the receiver)
   // Share of planned one-touch shots (redirects) that leave as planned: the receiver must stand
-  // on the path aimed in time. Fitted on simulated batches (lib/sim, seed 2017, 400 kicks
-  // pooled over the built-in defences; s3-value note): predicted 16 % goals, 7 % scored.
-  double redirect_execution = 0.4;
+  // on the path aimed in time. Fitted on simulated batches held out from the evaluation seed
+  // (lib/sim, seed 1, fast mode, built-in defences pooled, with cut_margin 0.15; s4-value note):
+  // at 0.4, 83 redirects were predicted at 8.9 % goals and scored 13.3 %. (Session 3's 0.4 was
+  // fitted on seed 2017, the evaluation seed.)
+  double redirect_execution = 0.6;
+  // [s] An opponent must be this much earlier than the ball at a point of its path to take it
+  // (it reaches the path, then has to stop or deflect the ball with its hull or dribbler).
+  // A robot whose hull already stands on the path blocks regardless. Fitted on seed 1 (s4-value):
+  // at 0 direct shots were predicted 5 % and scored 9 %, follow-up shots 7-9 % vs 10-15 %,
+  // pass receptions 0.59 vs 0.88; at 0.15: shots 12-14 % vs 13-14 %, follow-ups 13 % vs 12-13 %.
+  double cut_margin = 0.15;
+  // [s] Our receiver meets the ball on its path (receive skill), not only at the planned point:
+  // it counts as this much earlier in its race (seed 1: receptions predicted 0.71, received 0.9).
+  double receive_margin = 0.15;
+  double chip_hop_receive = 0.2;  // chance to control a chip that still hops at the receiver
 };
 
 struct Kick {

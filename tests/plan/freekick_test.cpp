@@ -108,6 +108,34 @@ TEST(PlanRace, AnOpponentInTheLaneCutsThePass) {
   EXPECT_LT(lob.p_intercepted, in.p_intercepted);
 }
 
+TEST(PlanRace, CalibrationMarginsMoveTheRaceBothWays) {
+  // cut_margin: an opponent near (not on) the lane must be that much earlier to take the ball;
+  // receive_margin: our receiver meets the ball on its path. A hull on the path still blocks.
+  Field f = Field::division_b();
+  FkState s;
+  s.ball = Vec2(0, 0);
+  s.n_ours = 2;
+  s.ours[0] = fk_test::bot(0, 0, 0);
+  s.ours[1] = fk_test::bot(3, 1.1, 1);  // has to come to the receive point
+  s.n_theirs = 1;
+  s.theirs[0] = fk_test::bot(1.5, 0.7, 0);
+  Kick k{{0, 0}, {3, 0}, 4.0, false};
+  RaceParams p0;
+  p0.cut_margin = 0;
+  p0.receive_margin = 0;
+  RaceParams p1 = p0;
+  p1.cut_margin = 0.15;
+  RaceParams p2 = p0;
+  p2.receive_margin = 0.15;
+  RaceResult r0 = pass_race(s, k, 1, p0, f), r1 = pass_race(s, k, 1, p1, f), r2 = pass_race(s, k, 1, p2, f);
+  EXPECT_LT(r1.p_intercepted, r0.p_intercepted - 0.05);
+  EXPECT_GT(r1.p_success, r0.p_success);
+  EXPECT_NEAR(r2.p_intercepted, r0.p_intercepted, 1e-12);
+  EXPECT_GT(r2.p_success, r0.p_success + 0.02);
+  s.theirs[0].pos = Vec2(1.5, 0.05);  // on the path: blocks with or without the margin
+  EXPECT_GT(pass_race(s, k, 1, p1, f).p_intercepted, 0.8);
+}
+
 TEST(PlanRace, ShotsScoreOnlyPastTheKeeper) {
   Field f = Field::division_b();
   FkState s;
@@ -291,6 +319,42 @@ TEST(PlanOpponent, InitialActionForcesTheFirstAction) {
   Decision d2 = p2.decide(s, 0);
   ASSERT_TRUE(d2.valid);
   EXPECT_EQ(d2.first.task, kShoot);
+}
+
+TEST(PlanOpponent, ForcedWaitWaitsThenLetsThePlannerKick) {
+  // "wait" forces Position while the formation forms; once it stands the planner decides
+  // (before, a forced wait allowed nothing after the formation stood: the kick never came).
+  Env su("div-b");
+  su.opp.initial = {ActionType::kWait, ""};
+  FreeKickDomain dom(su.book, su.opp, su.rules);
+  FkState s = corner_state(su.rules.field);
+  dom.prepare(s, 0);
+  std::vector<Action> ch;
+  Action routine{kRoutine, FreeKickDomain::pack(kRoutine, 0, 0)};
+  dom.children(routine, s, ch);
+  ASSERT_FALSE(ch.empty());
+  for (const auto& a : ch) EXPECT_EQ(a.task, kPosition) << dom.name(a, s);
+  // The formation stands: kicks are offered, waiting is not.
+  s.formed = true;
+  ch.clear();
+  dom.children(routine, s, ch);
+  bool kick = false;
+  for (const auto& a : ch) {
+    EXPECT_NE(a.task, kPosition);
+    kick = kick || a.task == kPass || a.task == kLob || a.task == kShoot;
+  }
+  EXPECT_TRUE(kick);
+  // The whole decision: a forced wait at t = 0 waits; a later decision with the formation
+  // standing kicks.
+  FreeKickPlanner pl(su.book, su.opp, su.rules, quick());
+  FkState s0 = corner_state(su.rules.field);
+  Decision d0 = pl.decide(s0, 0);
+  ASSERT_TRUE(d0.valid);
+  EXPECT_EQ(d0.first.task, kPosition) << d0.branch_names[1];
+  s0.formed = true;
+  Decision d1 = pl.decide(s0, 0);
+  ASSERT_TRUE(d1.valid);
+  EXPECT_TRUE(d1.is_kick) << d1.branch_names[1];
 }
 
 TEST(PlanOpponent, AllowDenyListsFilterRoutines) {
