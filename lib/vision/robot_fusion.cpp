@@ -16,7 +16,7 @@ bool RobotFusion::merge(const Entry& e, double t, RobotEstimate* out) const {
   for (const auto& c : e.cams) {
     if (n == 16) break;
     const double lu = c.tracker.last_update();
-    if (lu < newest - p_.tracker_timeout) continue;
+    if (lu < newest - p_.merge_stale) continue;
     // An unseen robot is extrapolated only so far: beyond that, hold.
     const double tp = std::min(t, lu + p_.max_extrapolation);
     preds[n] = c.tracker.predict(std::max(tp, lu));
@@ -78,9 +78,19 @@ void RobotFusion::note_accept(Entry& e, double t) {
 
 void RobotFusion::apply(std::uint32_t sl, std::uint32_t camera, double t, const RobotDetection& d) {
   Entry& e = e_[sl];
+  // Unseen this long, the robot is gone (what fuse() does at an output tick, here by
+  // frame time: without output ticks in a gap the old tracks would take a robot
+  // placed elsewhere as a fast move and fly off with that velocity).
+  if (e.active && t - e.last_seen > p_.unpublish_after) e = Entry{};
   CamTracker* ct = nullptr;
   for (auto& c : e.cams)
     if (c.camera == camera) ct = &c;
+  if (ct && t - ct->tracker.last_update() > p_.tracker_timeout) {
+    // This camera lost the robot for a while (it was in a neighbour's view): its own
+    // old state is stale, so it starts again like a hand-over.
+    e.cams.erase(e.cams.begin() + (ct - e.cams.data()));
+    ct = nullptr;
+  }
   if (!ct) {
     if (e.cams.size() >= 16) return;  // bounded: more cameras than any field has
     RobotEstimate fused;

@@ -23,7 +23,12 @@ struct RobotFusionParams {
   double robot_radius = 0.09;        // [m]
   double ghost_radius_factor = 1.5;  // ghost/duplicate suppression radius, in robot radii [1]
   double handover_radius = 0.2;      // a new camera tracker starts from the fused state within this [m]
-  double tracker_timeout = 0.25;     // a camera tracker not updated for this long stops counting [s]
+  // A camera tracker whose last update is this much older than the newest of the robot's
+  // trackers is left out of the merge: that camera lost the robot (it left its view), and
+  // its extrapolation would carry an old velocity past a collision or a sharp turn
+  // (0.035 s: a tracker that missed two frames at 75 Hz still counts) [s].
+  double merge_stale = 0.035;
+  double tracker_timeout = 0.25;     // a camera tracker not updated for this long restarts at its next detection [s]
   double tracker_lifetime = 1.0;     // ... and is deleted after this [s]
   double merge_outlier = 0.15;       // trackers this far from the best one are left out of the merge [m]
   double max_extrapolation = 0.15;   // an unseen robot is extrapolated at most this far in time [s]

@@ -25,8 +25,9 @@ TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
   EXPECT_GT(s.robot_pos.n, 10000u);
-  EXPECT_LT(s.robot_pos.rmse, 0.0018);      // bar 2 mm; measured 1.41 here (bench-vision.md: 1.44-1.52)
-  EXPECT_LT(s.robot_orient.rmse, 0.0062);   // bar 6 mrad; measured 5.23 here (bench-vision.md: 5.7-5.8)
+  EXPECT_LT(s.robot_pos.rmse, 0.0015);      // bar 2 mm; measured 1.39 here (s4-accuracy.md: 1.42-1.47 on seeds 1-10)
+  EXPECT_LT(s.robot_pos.max, 0.03);         // 19 mm measured: no robot flies off after the gap between the scenarios
+  EXPECT_LT(s.robot_orient.rmse, 0.0055);   // bar 6 mrad; measured 5.23 here (s4-accuracy.md: 5.7-5.9)
   EXPECT_GE(rmse(s, "static"), 0.0);
   EXPECT_LT(rmse(s, "static"), 0.004);      // bar 3 mm
   EXPECT_LT(rmse(s, "rolling"), 0.004);     // bar 3 mm
@@ -36,9 +37,10 @@ TEST(VisionAccuracy, RobotsAtSigma3mm) {
   const VisionScore s = fuse_and_score({"moving"}, 0.003, 12, 8);
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
-  // Bar 3 mm (met on the 5-scenario runs: 2.5 mm, bench-vision.md). This 8 s
-  // moving-only run is harder (no static robots): 3.42 measured (3.68 before the IMM).
-  EXPECT_LT(s.robot_pos.rmse, 0.0038);
+  // Bar 3 mm (met on the 5-scenario runs: 2.45-2.52 mm on seeds 1-10, s4-accuracy.md).
+  // This 8 s moving-only run is harder (no static robots): 3.35 measured (3.42 before
+  // stale camera trackers left the merge, 3.68 before the IMM).
+  EXPECT_LT(s.robot_pos.rmse, 0.0036);
 }
 
 TEST(VisionAccuracy, KicksAndChips) {

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/rng.hpp"
+
 #include "scene.hpp"
 
 using namespace sslkit;
@@ -100,4 +105,76 @@ TEST(VisionRobotFusion, PublishHysteresis) {
   EXPECT_LT(find(fusion.fuse(2 * dt + 0.3), TeamColor::kBlue, 7)->visibility, 0.1);
   // Gone for longer than unpublish_after: dropped.
   EXPECT_FALSE(published(2 * dt + 0.6));
+}
+
+// The simulator's scenario logs have a 1 s gap without any camera frame between
+// scenarios, and the robots are placed elsewhere in it. A jump of 3.9 m in 1 s is
+// inside the 6 m/s gate, and a tracker updated across the gap took it as motion and
+// flew off at ~8 m/s (seed 5: 565 mm errors, robot RMSE 2.34 mm instead of 1.5).
+// Unseen for longer than unpublish_after, the robot starts again where it is seen,
+// whether or not fuse() ran during the gap.
+TEST(VisionRobotFusion, RobotPlacedElsewhereDuringAGapStartsAgainThere) {
+  RobotFusionParams p;
+  RobotFusion fusion(p);
+  Rng rng(5);
+  const double dt = 1 / 75.0;
+  const Vec2 a(-0.41, -3.19), b(-3.0, -0.3);
+  double worst = 0, max_speed = 0;
+  int published_after = 0;
+  for (int k = 0; k < 150; ++k) {
+    const bool after = k >= 75;
+    const double t = k * dt + (after ? 1.0 : 0.0);  // no frames (and no fuse) for 1 s
+    CameraFrame f;
+    f.camera = 1;
+    f.t = t;
+    const Vec2 truth = after ? b : a;
+    f.robots.push_back({TeamColor::kBlue, 0, truth + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)),
+                        0.0, 1});
+    fusion.process(f);
+    const FusedRobot* r = find(fusion.fuse(t), TeamColor::kBlue, 0);
+    if (!after || !r || !r->published) continue;
+    ++published_after;
+    worst = std::max(worst, (r->state.pos - truth).norm());
+    max_speed = std::max(max_speed, r->state.vel.norm());
+  }
+  EXPECT_GT(published_after, 60);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(max_speed, 0.5);
+}
+
+// A robot in the overlap of two cameras bounces off another one (its velocity
+// turns from 3 m/s along -x to 1.8 m/s along +y) just as it leaves camera 0's view.
+// Camera 0's tracker, not updated any more, would carry the old velocity on; the
+// merge must not average it in (it did until it was 0.15 m off: 175 mm errors).
+TEST(VisionRobotFusion, CameraThatLostTheRobotDoesNotDragTheMergeAfterACollision) {
+  RobotFusionParams p;
+  RobotFusion fusion(p);
+  Rng rng(1);
+  const double period = 1 / 75.0, t_hit = 0.5;
+  auto truth = [&](double t) {
+    if (t < t_hit) return Vec2(-1.0 - 3.0 * t, 0.2);
+    return Vec2(-2.5, 0.2 + 1.8 * (t - t_hit));
+  };
+  double worst = 0;
+  int n = 0;
+  for (int k = 0; k < 75; ++k) {
+    for (std::uint32_t cam = 0; cam < 2; ++cam) {
+      const double t = k * period + cam * 0.006;
+      if (cam == 0 && t >= t_hit) continue;  // camera 0 no longer sees it
+      CameraFrame f;
+      f.camera = cam;
+      f.t = t;
+      f.robots.push_back(
+          {TeamColor::kYellow, 5, truth(t) + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)), 0.0, 1});
+      fusion.process(f);
+      const FusedRobot* r = find(fusion.fuse(t), TeamColor::kYellow, 5);
+      // The remaining camera's own tracker needs a few frames to follow a 3.5 m/s
+      // step; from the third frame on the merge must be as good as that tracker.
+      if (!r || !r->published || t < t_hit + 0.035) continue;
+      worst = std::max(worst, (r->state.pos - truth(t)).norm());
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 30);
+  EXPECT_LT(worst, 0.015);
 }
