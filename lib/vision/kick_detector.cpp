@@ -15,6 +15,7 @@ KickDetector::Camera& KickDetector::camera(std::uint32_t id) {
 
 void KickDetector::reset() {
   for (auto& c : cams_) c.n = 0, c.cand.active = false, c.contact.active = false;
+  all_n_ = 0;
 }
 
 KickEvent KickDetector::make_event(const Candidate& k, const Sample& prev, const Sample& now, std::uint32_t cam,
@@ -68,13 +69,13 @@ KickEvent KickDetector::make_event(const Candidate& k, const Sample& prev, const
   return e;
 }
 
-bool KickDetector::pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v) const {
+bool KickDetector::pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v) const {
   // Least-squares line through the detections up to `before`.
   double st = 0, stt = 0;
   Vec2 sp = Vec2::Zero(), stp = Vec2::Zero();
   int m = 0;
-  for (int i = 0; i < c.n; ++i) {
-    const Sample& q = c.hist[i];
+  for (int i = 0; i < n; ++i) {
+    const Sample& q = hist[i];
     if (q.t > before.t + 1e-9 || q.t < before.t - p_.pre_window) continue;
     const double x = q.t - before.t;
     st += x, stt += x * x, sp += q.pos, stp += x * q.pos, ++m;
@@ -182,6 +183,70 @@ std::optional<KickEvent> KickDetector::observe_release(Camera& c, const Sample& 
   return e;
 }
 
+std::optional<KickEvent> KickDetector::observe_launch(Camera& c, const Sample& now,
+                                                      const std::vector<FusedRobot>& robots) {
+  if (c.n < 1 || now.t - last_kick_ < p_.min_interval) return std::nullopt;
+  const Sample& first = c.hist[c.n - 1];  // the first detection off the track
+  if (now.t - first.t > p_.max_gap) return std::nullopt;
+  // The contact sample (the last one on the track) and the track: this camera's, or
+  // if it saw too little, all cameras' (the newest detection before `first`).
+  Vec2 p_in, v_in;
+  const Sample* rest = c.n >= 2 ? &c.hist[c.n - 2] : nullptr;
+  bool own = rest && pre_fit(c, *rest, &p_in, &v_in);
+  if (!own) {
+    rest = nullptr;
+    for (int i = all_n_; i-- > 0;)
+      if (all_[i].t < first.t - 1e-9) {
+        rest = &all_[i];
+        break;
+      }
+    if (!rest || !pre_fit(all_.data(), all_n_, *rest, &p_in, &v_in)) return std::nullopt;
+  }
+  if (first.t - rest->t > p_.max_gap || rest->t - last_kick_ <= p_.release_quiet) return std::nullopt;
+  auto off = [&](const Sample& q) { return Vec2(q.pos - (p_in + v_in * (q.t - rest->t))); };
+  const Vec2 o1 = off(first), o2 = off(now);
+  if (o2.norm() < p_.launch_dev || o1.norm() < (own ? p_.launch_dev_first : p_.launch_dev_handover)) return std::nullopt;
+  const Vec2 v_out = (now.pos - first.pos) / (now.t - first.t);
+  const Vec2 dv = v_out - v_in;
+  if (dv.norm() < p_.launch_min_gain || v_out.norm() > p_.max_speed) return std::nullopt;
+  // Both detections left the track the way the velocity changed.
+  const double a1 = std::abs(wrap_angle(angle_of(o1) - angle_of(dv)));
+  const double a2 = std::abs(wrap_angle(angle_of(o2) - angle_of(dv)));
+  if (a1 > p_.launch_agree || a2 > p_.launch_agree) return std::nullopt;
+  // The robot at the contact: nearest to the ball on the track at rest->t, within
+  // contact_dist, and the change points away from it.
+  const FusedRobot* who = nullptr;
+  double bd = p_.contact_dist;
+  Vec2 rp = Vec2::Zero();
+  for (const auto& r : robots) {
+    const Vec2 q = r.state.pos + r.state.vel * (rest->t - r.state.t);
+    const double d = (q - p_in).norm();
+    if (d < bd) bd = d, who = &r, rp = q;
+  }
+  if (!who) return std::nullopt;
+  const Vec2 normal = p_in - rp;
+  if (normal.norm() < 1e-6 || std::abs(wrap_angle(angle_of(dv) - angle_of(normal))) > p_.launch_max_angle)
+    return std::nullopt;
+  // Back-track: the time at which the new line is closest to the old track.
+  const Vec2 d_rest = now.pos + v_out * (rest->t - now.t) - p_in;
+  double tk = rest->t - d_rest.dot(dv) / dv.squaredNorm();
+  tk = std::clamp(tk, rest->t - 0.5 * (first.t - rest->t), first.t);
+  KickEvent e;
+  e.t_detect = now.t;
+  e.t_kick = tk;
+  e.pos = p_in + v_in * (tk - rest->t);
+  e.vel = (now.pos - e.pos) / std::max(now.t - tk, 1e-4);
+  if (e.vel.norm() > p_.max_speed) e.vel = v_out;
+  e.team = who->team;
+  e.robot_id = who->id;
+  e.camera = c.id;
+  last_kick_ = e.t_kick;
+  ++s_.kicks;
+  ++s_.launches;
+  c.contact.active = false;
+  return e;
+}
+
 std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, const Vec2& pos,
                                                const std::vector<FusedRobot>& robots) {
   Camera& c = camera(cam_id);
@@ -284,7 +349,8 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
       }
     }
   }
-  // The release cue only for kicks the pair rules did not take.
+  // The launch and contact cues only for kicks the pair rules did not take.
+  if (p_.launch && !result) result = observe_launch(c, now, robots);
   if (p_.release && c.n > 0 && !result) result = observe_release(c, now, robots);
   // Push into the short history.
   if (c.n == static_cast<int>(c.hist.size())) {
@@ -292,6 +358,20 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
     --c.n;
   }
   c.hist[c.n++] = now;
+  if (all_n_ == static_cast<int>(all_.size())) {
+    std::rotate(all_.begin(), all_.begin() + 1, all_.end());
+    --all_n_;
+  }
+  {
+    // Cameras' frames arrive a little out of capture order: insert sorted.
+    int i = all_n_;
+    while (i > 0 && all_[i - 1].t > now.t) --i;
+    if (i == 0 || all_[i - 1].t < now.t) {
+      std::copy_backward(all_.begin() + i, all_.begin() + all_n_, all_.begin() + all_n_ + 1);
+      all_[i] = now;
+      ++all_n_;
+    }
+  }
   if (result) {
     // Other cameras' candidates for this kick are obsolete.
     for (auto& o : cams_) o.cand.active = false, o.contact.active = false;

@@ -72,6 +72,24 @@ struct KickDetectorParams {
   double release_window = 0.12;       // the separation must be seen within this after contact [s]
   double release_quiet = 0.15;        // no contact cue for a contact this soon after a kick [s]
   double release_min_gain = 0.4;      // ball speed along the normal gained over ground vs before contact [m/s]
+  // Launch cue: the ball's motion over ground changed abruptly next to a robot. The
+  // last two detections both lie off the pre-contact track (line fit of this camera's
+  // detections up to the one before them, >= pre_samples within pre_window), the newer
+  // by launch_dev, the older by launch_dev_first (at 3 mm noise the track extrapolates
+  // to ~5 mm; if this camera saw too little before, the track comes from all cameras'
+  // detections and the older must be launch_dev_handover off), the ball was within contact_dist of a robot at the contact sample, the
+  // velocity gained over ground (>= launch_min_gain) points away from that robot
+  // (within launch_max_angle of the contact normal) and agrees with where the two
+  // detections left the track. The kick time and point are back-tracked to where the
+  // new line meets the pre-contact track. A robot's acceleration or turn moves a
+  // carried ball by millimetres in two frames; only a launch moves it by centimetres.
+  bool launch = true;                 // enable the launch cue
+  double launch_dev = 0.03;           // newest detection off the pre-contact track [m]
+  double launch_dev_first = 0.01;     // the one before it [m]
+  double launch_dev_handover = 0.02;  // ... when the track is from other cameras (calibration offsets) [m]
+  double launch_min_gain = 0.8;       // velocity change over ground [m/s]
+  double launch_max_angle = 0.7;      // velocity change vs the contact normal [rad]
+  double launch_agree = 0.5;          // velocity change vs each detection's offset from the track [rad]
 };
 
 struct KickEvent {
@@ -89,6 +107,7 @@ struct KickDetectorStats {
   std::uint64_t kicks = 0;
   std::uint64_t rejected = 0;    // candidates a validator refused
   std::uint64_t releases = 0;    // kicks found by the contact cue (included in kicks)
+  std::uint64_t launches = 0;    // kicks found by the launch cue (included in kicks)
   std::uint64_t no_deviation = 0;  // would-be kicks refused: the ball kept its motion over ground
 };
 
@@ -139,11 +158,19 @@ class KickDetector {
   // The newest detection `now` is off the ball's motion before `before` (see min_deviation).
   bool deviates(const Camera& c, const Sample& before, const Sample& now);
   // Line fit of this camera's detections up to `before` (position at before.t, velocity).
-  bool pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v) const;
+  bool pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v) const {
+    return pre_fit(c.hist.data(), c.n, before, p0, v);
+  }
+  bool pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v) const;
   std::optional<KickEvent> observe_release(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
+  std::optional<KickEvent> observe_launch(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
 
   KickDetectorParams p_;
   std::vector<Camera> cams_;
+  // Every camera's detections in arrival order: the launch cue's pre-contact track
+  // when the camera that sees the launch saw too little before it (hand-over).
+  std::array<Sample, 16> all_{};
+  int all_n_ = 0;
   double last_kick_ = -1e300;
   KickDetectorStats s_;
 };

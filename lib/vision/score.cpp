@@ -228,8 +228,8 @@ void VisionScorer::score_world(const WorldState& w) {
       else regime = "rolling";
       const double e = regime == "airborne" ? (p - tr.ball).norm() : (p.head<2>() - tr.ball.head<2>()).norm();
       if (!settle) {
-        s_.ball[regime].add(e);
-        s_.ball["all"].add(e);
+        s_.ball[regime].add(e, t);
+        s_.ball["all"].add(e, t);
         if (o_.cameras.count() >= 2) {
           double d1 = 1e9, d2 = 1e9;
           for (std::uint32_t c = 0; c < CameraPositions::kMaxCameras; ++c) {
@@ -238,7 +238,7 @@ void VisionScorer::score_world(const WorldState& w) {
             if (d < d1) d2 = d1, d1 = d;
             else if (d < d2) d2 = d;
           }
-          if (d2 - d1 < o_.seam_width && regime != "airborne") s_.ball["camera seam"].add(e);
+          if (d2 - d1 < o_.seam_width && regime != "airborne") s_.ball["camera seam"].add(e, t);
         }
       }
     }
@@ -267,7 +267,7 @@ void VisionScorer::score_world(const WorldState& w) {
     }
     was = swap;
     if (swap) continue;
-    s_.robot_pos.add(e);
+    s_.robot_pos.add(e, t);
     (own->accel > o_.robot_accel ? s_.robot_pos_maneuver : s_.robot_pos_steady).add(e);
     const double eo = std::abs(wrap_angle(static_cast<double>(r.orientation()) - own->orient));
     s_.robot_orient.add(eo);
@@ -435,8 +435,8 @@ std::string score_table(const VisionScore& s) {
 std::string score_json(const VisionScore& s) {
   using nlohmann::json;
   auto err = [](const ErrorStats& e) {
-    return json{{"n", e.n}, {"rmse", e.rmse}, {"median", e.median}, {"p95", e.p95}, {"max", e.max},
-                {"catastrophic", e.catastrophic}};
+    return json{{"n", e.n},     {"rmse", e.rmse}, {"median", e.median},          {"p95", e.p95},
+                {"max", e.max}, {"t_max", e.t_max}, {"catastrophic", e.catastrophic}};
   };
   json j;
   j["outputs"] = s.outputs;

@@ -64,8 +64,12 @@ struct ErrorStats {
   std::uint64_t n = 0;
   double rmse = 0, median = 0, p95 = 0, max = 0;
   std::uint64_t catastrophic = 0;
+  double t_max = 0;              // output time of the largest error [s] (for reading a run)
   std::vector<double> samples;  // kept until finish()
-  void add(double e) { samples.push_back(e); }
+  void add(double e, double t = 0) {
+    if (samples.empty() || e > max) max = e, t_max = t;
+    samples.push_back(e);
+  }
   void finish(double catastrophic_limit);
 };
 

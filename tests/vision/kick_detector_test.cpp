@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -256,4 +257,156 @@ TEST(VisionKickDetector, ReleaseCueIgnoresBrakingAndBackingAway) {
     }
   }
   EXPECT_EQ(kicks, 0);
+}
+
+// Launch cue (issue 5, session 4): a robot's hull drives into a resting ball, as
+// lib/sim does it (restitution 0.4: the ball leaves along the contact normal at
+// 1.4 x the robot's normal speed, only 0.4 x faster than the robot). The pair
+// rules need the ball to leave the robot quickly; the ball's motion over ground
+// changes by metres per second at once, which the launch cue sees in the first two
+// detections after the contact. `cameras`: 1, or 2 (camera 0 sees the ball until
+// the contact, camera 1 only after it: a hand-over as when the robot hides the ball).
+namespace {
+struct HullHitResult {
+  int total = 0, detected = 0, within_two = 0, wrong_robot = 0, early = 0, launches = 0;
+  double worst_time = 0;  // largest |t_kick - true contact time| of the launch cue's kicks [s]
+};
+HullHitResult hull_hits(const KickDetectorParams& p, int cameras) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  HullHitResult res;
+  for (int trial = 0; trial < 40; ++trial) {
+    Rng rng(1300 + trial);
+    KickDetector det(p);
+    const double u = 1.0 + 2.5 * trial / 39.0;                  // robot speed [m/s]
+    const double drive = rng.uniform(-3, 3);
+    const double phi = (trial % 2 ? 1 : -1) * rng.uniform(0.1, 0.7);  // normal vs drive direction [rad]
+    const Vec2 d = unit(drive), n = unit(drive + phi);
+    const Vec2 b0(0.4, -0.3);
+    const Vec2 rc = b0 - 0.1115 * n;  // robot centre at contact (hull 0.09 + ball 0.0215)
+    const double heading = drive + 2.0;  // the ball meets the side of the hull, not the kicker
+    const FlatBall ball = FlatBall::kicked(b0, 1.4 * u * d.dot(n) * n, m);
+    const double t_hit = 1.0 + rng.uniform(0, dt);
+    // A bystander nearby: the launch must not be given to it.
+    FusedRobot other = kicker_at(b0 + 0.25 * unit(drive + phi + 2.0), 0.3, 0)[0];
+    other.id = 9;
+    bool found = false;
+    double first_after = 0;
+    for (double t = 0.6; t < 1.3 && !found; t += dt) {
+      const int cam = cameras == 2 && t >= t_hit ? 1 : 0;
+      if (t >= t_hit && first_after == 0) first_after = t;
+      FusedRobot r = kicker_at(rc + u * (t - t_hit) * d + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)),
+                               heading, t)[0];
+      r.state.vel = u * d + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
+      other.state.t = t;
+      const Vec2 truth = t < t_hit ? b0 : ball.pos_at(t - t_hit);
+      if (auto ev = det.observe(cam, t, truth + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {other, r})) {
+        found = true;
+        res.early += ev->t_detect < t_hit;
+        res.wrong_robot += ev->robot_id != 4u;
+        // Two detections after the contact: the second one is at most 2 frames after it.
+        res.within_two += ev->t_detect <= first_after + dt + 1e-6;
+        if (det.stats().launches > 0) res.worst_time = std::max(res.worst_time, std::abs(ev->t_kick - t_hit));
+      }
+    }
+    ++res.total;
+    res.detected += found;
+    res.launches += static_cast<int>(det.stats().launches);
+  }
+  return res;
+}
+HullHitResult hull_hits(bool launch, int cameras) {
+  KickDetectorParams p;
+  p.launch = launch;
+  return hull_hits(p, cameras);
+}
+}  // namespace
+
+TEST(VisionKickDetector, LaunchCueDetectsHullHitsWithinTwoDetections) {
+  const HullHitResult with = hull_hits(true, 1);
+  const HullHitResult without = hull_hits(false, 1);
+  std::cout << "hull hits: with the launch cue " << with.detected << "/" << with.total << " (" << with.within_two
+            << " at the second detection, " << with.launches << " by the cue, worst time " << with.worst_time
+            << " s); without " << without.detected << " (" << without.within_two << ")\n";
+  // Measured 39/40, 22 at the second detection after the contact (the others: the first
+  // one came too soon after it to have left the track by launch_dev_first), 17 by the cue;
+  // without it 6 at the second detection.
+  EXPECT_GE(with.detected, with.total - 1);
+  EXPECT_GE(with.within_two, with.total / 2);
+  EXPECT_LE(without.within_two, with.within_two - 10);  // the pair and contact rules are later: the cue matters
+  EXPECT_GE(with.launches, with.total / 3);
+  EXPECT_EQ(with.early, 0);
+  EXPECT_EQ(with.wrong_robot, 0);
+  EXPECT_LT(with.worst_time, 0.008);  // back-tracked to the contact within ~half a frame
+}
+
+TEST(VisionKickDetector, LaunchCueTakesTheTrackFromAnotherCamera) {
+  const HullHitResult with = hull_hits(true, 2);
+  const HullHitResult without = hull_hits(false, 2);
+  std::cout << "hand-over hull hits: with " << with.detected << "/" << with.total << " (" << with.within_two
+            << " at the second detection); without " << without.detected << " (" << without.within_two << ")\n";
+  // Measured 38/40, 16 at the second detection (the older one must be 2 cm off the
+  // other camera's track); without the cue 33, none at the second detection.
+  EXPECT_GE(with.detected, with.total - 3);
+  EXPECT_GE(with.within_two, with.total / 3);
+  EXPECT_LE(without.within_two, with.within_two - 10);
+  EXPECT_EQ(with.early, 0);
+  EXPECT_EQ(with.wrong_robot, 0);
+}
+
+// The launch cue must not fire on a ball a robot carries while it turns hard,
+// accelerates or drives a tight circle (the ball's path bends by millimetres per
+// frame), nor on one wild detection of a carried ball (an outlier is not two
+// consistent ones). With centimetre thresholds cut to millimetres it does fire,
+// so the thresholds are what stop it.
+namespace {
+int carried_launches(const KickDetectorParams& p, int* all_kicks) {
+  const double dt = 1 / 75.0;
+  int launches = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Rng rng(1700 + trial);
+    KickDetector det(p);
+    const double omega = (trial % 2 ? 1 : -1) * (3.0 + 0.25 * trial);  // [rad/s]
+    const double h0 = rng.uniform(-3, 3);
+    const Vec2 r0(0.0, 0.0);
+    for (double t = 0.5; t < 2.5; t += dt) {
+      const double tau = t - 0.5;
+      Vec2 rpos, rvel;
+      double heading;
+      if (trial % 4 < 2) {  // turning on the spot, then accelerating at 6 m/s^2 along the heading
+        heading = h0 + omega * tau;
+        const double ta = std::max(0.0, tau - 1.0), s = 0.5 * 6.0 * ta * ta;
+        rpos = r0 + s * unit(heading);
+        rvel = 6.0 * ta * unit(heading);
+      } else {  // driving a circle of 0.4 m at 2 m/s
+        heading = h0 + 5.0 * tau;
+        rpos = r0 + 0.4 * Vec2(std::sin(heading) - std::sin(h0), -std::cos(heading) + std::cos(h0));
+        rvel = 2.0 * unit(heading);
+      }
+      Vec2 ball = rpos + 0.09 * unit(heading);
+      if (trial % 4 == 3 && std::abs(tau - 1.0) < 0.5 * dt) ball += 0.06 * unit(heading + 1.0);  // one wild detection
+      FusedRobot r = kicker_at(rpos + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)), heading, t)[0];
+      r.state.vel = rvel;
+      r.state.omega = trial % 4 < 2 ? omega : 5.0;
+      *all_kicks += det.observe(0, t, ball + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r}).has_value();
+    }
+    launches += static_cast<int>(det.stats().launches);
+  }
+  return launches;
+}
+}  // namespace
+
+TEST(VisionKickDetector, LaunchCueIgnoresCarriedBallsAndSingleOutliers) {
+  int kicks = 0, loose_kicks = 0;
+  EXPECT_EQ(carried_launches(KickDetectorParams{}, &kicks), 0);
+  KickDetectorParams loose;
+  loose.launch_dev = 0.004;
+  loose.launch_dev_first = 0.002;
+  loose.launch_min_gain = 0.2;
+  loose.launch_agree = 1.5;
+  loose.launch_max_angle = 3.2;
+  EXPECT_GT(carried_launches(loose, &loose_kicks), 0);
+  // The older pair rules fire on some of the tight turns (measured 6 of the 20 runs,
+  // before and after the launch cue); not the launch cue's doing.
+  std::cout << "kicks by any rule on carried balls: " << kicks << "\n";
 }
