@@ -15,6 +15,14 @@ struct Solve {
   int n = 0;
 };
 
+// The samples a chip fit uses: before the fitted first touchdown, camera known.
+// A sample before the kick time is the ball still resting at the kick point (tau
+// clamped to 0, as in the flat fit): dropping it instead would make every later
+// kick time cheaper by the dropped residual, and bias the fitted kick late.
+bool in_first_hop(const KickSample& x, double t_end, const CameraPositions& cams) {
+  return x.t <= t_end && cams.has(x.camera);
+}
+
 // One linear solve for a fixed kick time; then the true projection error.
 Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraPositions& cams,
                const BallParams& model, double rest_h, double t_end, const KickPrior* prior) {
@@ -24,8 +32,8 @@ Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraP
   Eigen::Matrix<double, 5, 1> b = Eigen::Matrix<double, 5, 1>::Zero();
   int used = 0;
   for (int i = 0; i < n; ++i) {
-    const double tau = s[i].t - t0;
-    if (tau < 0 || s[i].t > t_end || !cams.has(s[i].camera)) continue;
+    if (!in_first_hop(s[i], t_end, cams)) continue;
+    const double tau = std::max(0.0, s[i].t - t0);
     const Vec3& c = cams.pos(s[i].camera);
     const double ch = c.z() - rest_h;
     const Vec2 g = s[i].pos;
@@ -58,8 +66,8 @@ Solve solve_at(const std::vector<KickSample>& s, int n, double t0, const CameraP
   // True ground-projection residual of the fitted parabola.
   double ss = 0;
   for (int i = 0; i < n; ++i) {
-    const double tau = s[i].t - t0;
-    if (tau < 0 || s[i].t > t_end || !cams.has(s[i].camera)) continue;
+    if (!in_first_hop(s[i], t_end, cams)) continue;
+    const double tau = std::max(0.0, s[i].t - t0);
     const double z = r.th(4) * tau - 0.5 * G * tau * tau;
     const Vec3 ball(r.th(0) + r.th(2) * tau, r.th(1) + r.th(3) * tau, std::max(0.0, z));
     ss += (project_to_ground(ball, cams.pos(s[i].camera), rest_h) - s[i].pos).squaredNorm();
@@ -123,7 +131,7 @@ std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<Kic
   std::vector<KickSample> out;
   const int n = std::min(static_cast<int>(s.size()), p.max_samples);
   for (int i = 0; i < n; ++i)  // the same test as solve_at's
-    if (s[i].t - f.t0 >= 0 && s[i].t <= f.t_end && cams.has(s[i].camera)) out.push_back(s[i]);
+    if (in_first_hop(s[i], f.t_end, cams)) out.push_back(s[i]);
   return out;
 }
 

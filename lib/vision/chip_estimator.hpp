@@ -41,7 +41,7 @@ struct ChipFit {
 ChipFit fit_chip(const std::vector<KickSample>& s, double t0_guess, const CameraPositions& cams,
                  const BallParams& model, const ChipFitParams& p = {}, const KickPrior* prior = nullptr);
 
-// Exactly the samples a fit used (after its kick time, before its touchdown, camera
+// Exactly the samples a fit used (before its fitted touchdown, camera
 // known), so a competing model can be fitted to the same data for a fair comparison.
 std::vector<KickSample> chip_fit_samples(const ChipFit& f, const std::vector<KickSample>& s,
                                          const CameraPositions& cams, const ChipFitParams& p = {});
@@ -61,7 +61,10 @@ struct ChipTestParams {
   double max_rms_sigmas = 3.0;  // [1]
   double max_vz = 7.0;          // faster upwards than any kicker: no chip [m/s]
   double max_elevation = 1.05;  // steeper than a chip kicker (60 deg, TIGERs' limit): no chip [rad]
-  double threshold = 15;        // llr above which it is a chip [1]
+  // llr above which it is a chip [1]. For a flat ball one test exceeds 10 with
+  // p = 0.0016 (chi^2, 1 dof); tested at every detection, the highest flat llr
+  // seen on the tuning logs (388 flat kicks, 1.5 and 3 mm) was 6.2.
+  double threshold = 10;
   double sigma_floor = 0.001;   // the noise sigma used is at least this [m]
   // A ball kicked from the kicker's mouth is hit at its centre height and slides
   // first: with a kicker's line the flat model is the two-phase one only (the

@@ -30,7 +30,11 @@ struct KickPrior {
   Vec2 base_vel = Vec2::Zero();   // the kicker's velocity, added to the kick [m/s]
   double speed = 0;               // kick speed relative to the kicker, rough [m/s]
   double sigma_lateral = 0.004;   // kick position across the line, std. dev. [m]
-  double sigma_dir = 0.02;        // direction of the relative velocity, std. dev. [rad] (heading error + kicker misalignment)
+  // Direction of the relative velocity, std. dev. [rad]: the fused heading's error
+  // (orientation RMSE 5.7-5.9 mrad at both noise levels, BENCHMARKS.md) combined
+  // with a kicker misalignment of ~8 mrad. The simulator kicks exactly along the
+  // heading; a real kicker's misalignment should be measured and set here.
+  double sigma_dir = 0.01;
   // A chip kicker has a fixed chip angle: vz ~ chip_tan x the horizontal kick speed.
   // Only the chip fit uses it (a flat kick has vz = 0). 40 deg +- 0.3 covers 25-55 deg.
   double chip_tan = 0.84;         // tan(elevation) of a chip [1]

@@ -56,14 +56,15 @@ TEST(VisionAccuracy, KicksAndChips) {
 
 // Chip vs flat 8 camera frames after the kick (the likelihood-ratio test with the
 // kicker's line, chip_estimator.hpp), on chips only, both noise levels of the bars.
-// Bar 95 % (not met at 3 mm): measured here 10/11 at 1.5 mm, 9/11 at 3 mm (s3-chip.md).
+// Bar 95 %: measured here 11/11 at 1.5 mm and at 3 mm (session 3: 10/11, 9/11); the
+// guard allows one miss of the 11 (s4-chip.md).
 TEST(VisionAccuracy, ChipsWithinEightFrames) {
   const VisionScore a = fuse_and_score({"chips"}, 0.0015, 15, 120);
   const VisionScore b = fuse_and_score({"chips"}, 0.003, 15, 120);
   ASSERT_GE(a.chips_counted, 5u);
   ASSERT_GE(b.chips_counted, 5u);
-  EXPECT_GE(static_cast<double>(a.chips_correct) / static_cast<double>(a.chips_counted), 0.85);
-  EXPECT_GE(static_cast<double>(b.chips_correct) / static_cast<double>(b.chips_counted), 0.75);
+  EXPECT_GE(static_cast<double>(a.chips_correct) / static_cast<double>(a.chips_counted), 0.9);
+  EXPECT_GE(static_cast<double>(b.chips_correct) / static_cast<double>(b.chips_counted), 0.9);
   EXPECT_EQ(a.flats_called_chip + b.flats_called_chip, 0u);
 }
 

@@ -100,10 +100,11 @@ TEST(VisionFlatKickEstimator, FitsBallRollingFromTheStart) {
   EXPECT_LT(b2.rms, 0.003);
 }
 
-// chip_fit_samples gives exactly the samples the fit used: after the fitted kick
-// time (not the resting ball before it) and before any fitted touchdown, so chip
-// and flat can be compared on the same data (before, the flat fit kept the
-// pre-kick sample, the two never had the same count and the decision froze).
+// chip_fit_samples gives exactly the samples the fit used: every sample before any
+// fitted touchdown from a camera with a known position, so chip and flat are
+// compared on the same data. A sample before the fitted kick time is the resting
+// ball at the kick point (tau clamped to 0, as in the flat fit): it counts, so
+// the sample count does not depend on the kick time.
 TEST(VisionChipEstimator, ReportsTheSamplesItUsed) {
   BallParams m;
   test::Rig rig;
@@ -124,14 +125,48 @@ TEST(VisionChipEstimator, ReportsTheSamplesItUsed) {
   const ChipFit f = fit_chip(s, 40.003, cams, m);
   ASSERT_TRUE(f.ok);
   EXPECT_LT(f.rms, 0.004);
+  EXPECT_NEAR(f.t0, 40, 0.003);
   const std::vector<KickSample> used = chip_fit_samples(f, s, cams);
   EXPECT_EQ(static_cast<int>(used.size()), f.n);
-  EXPECT_EQ(f.n, 12);
+  EXPECT_EQ(f.n, 13);
   for (const auto& u : used) {
-    EXPECT_GE(u.t, f.t0);
     EXPECT_LE(u.t, f.t_end);
     EXPECT_NE(u.camera, 99u);
   }
+}
+
+// The fitted kick time is not biased late. When a sample before the kick time was
+// dropped, each later kick time saved that sample's residual: the fit preferred
+// kick times after the first detection (+10 ms on the simulator's logs), lost
+// that detection and bent the parabola.
+TEST(VisionChipEstimator, KickTimeNotBiasedByTheFirstDetection) {
+  BallParams m;
+  CameraPositions cams;
+  const Vec3 cam(0, 0, 4.0);
+  cams.set(0, cam);
+  Rng rng(25);
+  double late = 0;
+  int n_used = 0;
+  const int trials = 40;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Vec2 p0(-1.0, 1.2);
+    const Vec3 v = chip_velocity(rng.uniform(4.5, 5.5), rng.uniform(0.6, 0.8), rng.uniform(-0.3, 0.3));
+    const ChipBall truth(p0, v, m);
+    std::vector<KickSample> s;
+    const double phase = rng.uniform(0.001, 0.004);  // first detection right after the kick
+    for (int k = 0; k < 7; ++k) {
+      const double tau = phase + k / 75.0;
+      s.push_back({50 + tau, project_to_ground(truth.state_at(tau).pos, cam, 0.0215) +
+                                 Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)), 0});
+    }
+    const ChipFit f = fit_chip(s, 50, cams, m);
+    ASSERT_TRUE(f.ok);
+    n_used += f.n;
+    late += f.t0 - 50;
+  }
+  // Measured: -1.8 ms and 278 of 280 samples used (dropping them: +9.4 ms, 241).
+  EXPECT_LT(std::abs(late / trials), 0.003);  // mean kick-time error [s]
+  EXPECT_GE(n_used, 7 * trials - 7);
 }
 
 // --- chip vs flat (test_chip): likelihood ratio with the kicker's line ---------
@@ -166,7 +201,8 @@ KickPrior line_of(const Vec2& p0, double heading, double speed) {
 // A 0.35-0.45 m chip seen by one camera for 7 detections (~8 frames), 1.2 m to the
 // side of the camera's nadir: its ground projection leaves the kicker's line, which
 // the flat model cannot follow. Without the line the same data are not enough
-// (the old F test needed 9-10 frames). Flat kicks on the same line are never chips.
+// (the old F test needed 9-10 frames). Flat kicks on the same line are never chips,
+// tested as the filter tests them: at every sample count on the way.
 TEST(VisionChipTest, KickerLineDecidesOneCameraChipsWithinEightFrames) {
   BallParams m;
   CameraPositions cams;
@@ -203,7 +239,7 @@ TEST(VisionChipTest, KickerLineDecidesOneCameraChipsWithinEightFrames) {
     }
   }
   EXPECT_GE(chips_line, 18);
-  EXPECT_LT(chips_free, chips_line - 5);
+  EXPECT_LT(chips_free, chips_line - 2);  // measured 15 vs 20
   EXPECT_EQ(flats_called, 0);
 }
 
