@@ -136,6 +136,20 @@ class ImmAxis {
     const double q = p.sigma_steady * p.sigma_steady;
     return std::max(v, 0.0) + q * dt * dt * dt * dt / 4;
   }
+  // A velocity step of standard deviation sigma_v [unit/s] may have happened at the start
+  // of the last dt [s] (a collision): its covariance is added to every mode, so the next
+  // correct() moves position and velocity to the measurement instead of trusting the
+  // old motion. Call between predict() and correct().
+  void open_velocity(double sigma_v, double dt) {
+    const double q = sigma_v * sigma_v;
+    for (auto& P : P_) {
+      P(0, 0) += q * dt * dt;
+      P(0, 1) += q * dt;
+      P(1, 0) += q * dt;
+      P(1, 1) += q;
+    }
+    combine();
+  }
   // Shifts the position of every mode (the orientation unwrap); covariance unchanged.
   void shift(double d) {
     x_[0](0) += d;

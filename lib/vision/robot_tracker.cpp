@@ -72,8 +72,17 @@ RobotUpdate RobotTracker::update(double t, const Vec2& pos, std::optional<double
   rejects_ = 0;
   // The IMM weighs the steady and the manoeuvre mode by how well each predicted
   // this detection (imm_axis.hpp).
-  x_.update(dt, pos.x(), p.sigma_pos, p.pos_imm);
-  y_.update(dt, pos.y(), p.sigma_pos, p.pos_imm);
+  x_.predict(dt, p.pos_imm);
+  y_.predict(dt, p.pos_imm);
+  if (p.jump_chi2 > 0 && dt > 0) {
+    const double s = x_.pos_var() + y_.pos_var() + 2 * p.sigma_pos * p.sigma_pos;
+    if ((pos - pred).squaredNorm() > p.jump_chi2 * 0.5 * s) {
+      x_.open_velocity(p.jump_sigma_vel, dt);
+      y_.open_velocity(p.jump_sigma_vel, dt);
+    }
+  }
+  x_.correct(pos.x(), p.sigma_pos);
+  y_.correct(pos.y(), p.sigma_pos);
   if (!orientation) {
     th_.predict(dt, p.orient_imm);  // this detection has no orientation: coast
   } else {

@@ -29,6 +29,13 @@ struct RobotTrackerParams {
   double gate_turn_rate = 30.0;  // max implied turn rate [rad/s]
   double gate_min_pos = 0.02;    // position gate never smaller than this [m] (noise, tiny dt)
   double gate_min_orient = 0.15; // orientation gate never smaller than this [rad]
+  // Velocity steps (robot-robot contacts: the simulator's and the real ones change the
+  // velocity within a frame): a detection whose squared innovation exceeds jump_chi2
+  // times its predicted variance (2 dof; 40 is ~6.3 sigma, never reached by noise)
+  // opens the velocity by jump_sigma_vel before the update (ImmAxis::open_velocity).
+  // 0 disables.
+  double jump_chi2 = 40.0;        // [1]
+  double jump_sigma_vel = 2.0;    // [m/s]
   int reset_after_rejects = 4;   // consecutive position rejects before re-initialising [1]
   double reset_min_gap = 0.08;   // ... and at least this long since the last accepted one [s]
 };

@@ -25,8 +25,8 @@ TEST(VisionAccuracy, RobotsAndGroundBallAtSigma1p5mm) {
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
   EXPECT_GT(s.robot_pos.n, 10000u);
-  EXPECT_LT(s.robot_pos.rmse, 0.0015);      // bar 2 mm; measured 1.39 here (s4-accuracy.md: 1.42-1.47 on seeds 1-10)
-  EXPECT_LT(s.robot_pos.max, 0.03);         // 19 mm measured: no robot flies off after the gap between the scenarios
+  EXPECT_LT(s.robot_pos.rmse, 0.00145);     // bar 2 mm; measured 1.37 here (s4-accuracy.md: 1.37-1.40 on seeds 1-10)
+  EXPECT_LT(s.robot_pos.max, 0.02);         // 11.9 mm measured: no robot flies off after the gap between the scenarios
   EXPECT_LT(s.robot_orient.rmse, 0.0055);   // bar 6 mrad; measured 5.23 here (s4-accuracy.md: 5.7-5.9)
   EXPECT_GE(rmse(s, "static"), 0.0);
   EXPECT_LT(rmse(s, "static"), 0.004);      // bar 3 mm
@@ -37,10 +37,10 @@ TEST(VisionAccuracy, RobotsAtSigma3mm) {
   const VisionScore s = fuse_and_score({"moving"}, 0.003, 12, 8);
   EXPECT_EQ(s.nan_values, 0u);
   EXPECT_EQ(s.id_swaps, 0u);
-  // Bar 3 mm (met on the 5-scenario runs: 2.45-2.52 mm on seeds 1-10, s4-accuracy.md).
-  // This 8 s moving-only run is harder (no static robots): 3.35 measured (3.42 before
-  // stale camera trackers left the merge, 3.68 before the IMM).
-  EXPECT_LT(s.robot_pos.rmse, 0.0036);
+  // Bar 3 mm (met on the 5-scenario runs: 2.39-2.46 mm on seeds 1-10, s4-accuracy.md).
+  // This 8 s moving-only run is harder (no static robots): 3.30 measured (3.42 before
+  // the session-4 fusion and contact changes, 3.68 before the IMM).
+  EXPECT_LT(s.robot_pos.rmse, 0.0034);
 }
 
 TEST(VisionAccuracy, KicksAndChips) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/rng.hpp"
@@ -74,4 +75,33 @@ TEST(VisionRobotTracker, GatesJumpsAndResetsAfterPersistentOnes) {
   for (int k = 12; k < 20 && last != RobotUpdate::kReset; ++k) last = tr.update(k * dt, Vec2(2, 2), 0.0);
   EXPECT_EQ(last, RobotUpdate::kReset);
   EXPECT_NEAR(tr.predict(20 * dt).pos.x(), 2, 0.01);
+}
+
+// A robot-robot contact: the velocity turns from 3 m/s along -x to 1.8 m/s along +y
+// within one frame. With the velocity opened on the > 6 sigma innovation the tracker
+// is on the new motion within a few frames; without it (jump_chi2 = 0) the IMM's
+// manoeuvre mode needs much longer. Plain noise never triggers it (the
+// constant-velocity test above runs with it on).
+TEST(VisionRobotTracker, FollowsAVelocityStepFromAContact) {
+  auto worst_after = [](double jump_chi2) {
+    RobotTrackerParams p;
+    p.jump_chi2 = jump_chi2;
+    Rng rng(3);
+    const double dt = 1 / 75.0, t_hit = 1.0;
+    auto truth = [&](double t) {
+      return t < t_hit ? Vec2(-3.0 * t, 0.0) : Vec2(-3.0 * t_hit, 1.8 * (t - t_hit));
+    };
+    RobotTracker tr(p, 0, truth(0), 0.0);
+    double worst = 0;
+    for (int k = 1; k < 120; ++k) {
+      const double t = k * dt;
+      const Vec2 z = truth(t) + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015));
+      tr.update(t, z, 0.0);
+      if (t > t_hit + 3.5 * dt) worst = std::max(worst, (tr.predict(t).pos - truth(t)).norm());
+    }
+    return worst;
+  };
+  const double with = worst_after(RobotTrackerParams{}.jump_chi2), without = worst_after(0);
+  EXPECT_LT(with, 0.004);   // 2.5 mm measured (11.1 mm without)
+  EXPECT_LT(with, 0.5 * without);
 }
