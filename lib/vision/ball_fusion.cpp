@@ -213,8 +213,16 @@ void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const 
       // Until chip vs flat is settled the flat path may be the wrong model: only
       // then does a far detection mean a touch.
       const bool settled = k.chip_final || static_cast<int>(k.samples.size()) >= p_.kick_settle_samples;
-      const bool off = settled && k.samples.size() >= 3 && (pred - raw).norm() > p_.kick_max_rms;
+      const double dev = (pred - raw).norm();
+      const bool off = settled && k.samples.size() >= 3 && dev > p_.kick_max_rms;
       k.off_count = off ? k.off_count + 1 : 0;
+      // The hops after the first touchdown are extrapolated from the first one: a
+      // damping or spin the model does not know shows up as a growing offset, well
+      // before it reaches kick_max_rms. Then the ground trackers are the better guess.
+      const bool later_hops = k.info.chip && k.chip_final && k.info.trajectory.chip().hops() > 0 &&
+                              tau > k.info.trajectory.chip().touchdown_time(0);
+      k.hop_off = later_hops && dev > p_.hop_max_dev ? k.hop_off + 1 : 0;
+      if (k.hop_off >= 2) k.hops_trusted = false;
       if (k.off_count >= 2) {
         ++s_.kicks_ended_by_fit;
         end_kick();
@@ -323,7 +331,8 @@ void BallFusion::state(double t, const std::vector<FusedRobot>& robots, BallOutp
   FusedBall b;
   b.last_seen = primary_seen_;
   bool ok = false;
-  if (kick_ && kick_->info.chip && kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start)) {
+  if (kick_ && kick_->info.chip && kick_->hops_trusted &&
+      kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start)) {
     const BallKinematics k = kick_->info.trajectory.state_at(std::max(0.0, t - kick_->info.t_start));
     b.pos = k.pos;
     b.vel = k.vel;

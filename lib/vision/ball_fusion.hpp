@@ -48,6 +48,8 @@ struct BallFusionParams {
   KickerMouth kicker_mouth;        // where the ball rests before a kick along the kicker's line
   int kick_settle_samples = 12;    // ... checked only after this many samples or once chip/flat is final [1]
   double kick_max_rms = 0.08;      // a kick fit worse than this ends the kick (touched, redirected) [m]
+  double hop_max_dev = 0.025;      // after a chip's first touchdown, detections this far off the hop model
+                                   // twice in a row: the trackers carry the ball instead of the model [m]
   double kick_max_age = 4.0;       // a kick is followed at most this long [s]
   double kick_time_adjust = 0.02;  // the fit may move the detector's kick time by this much [s]
   int max_balls = 4;               // balls published at most (primary first) [1]
@@ -117,6 +119,8 @@ class BallFusion {
     KickPrior prior;    // the kicker's line at the kick
     bool chip_final = false;
     int off_count = 0;  // consecutive detections far from the fit
+    int hop_off = 0;    // consecutive detections off the hop model after the first touchdown
+    bool hops_trusted = true;  // false: the later hops are not as modelled; the trackers carry the ball
     double t0 = 0;      // current kick-time estimate [s]
   };
   CameraBallTracker& camera(std::uint32_t id);

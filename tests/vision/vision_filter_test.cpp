@@ -19,6 +19,7 @@ struct Scenario {
   Vec2 robot_pos = Vec2(-1.0, 0.2);
   double heading = 0.3;
   double t_kick = 1.0;
+  double t_end = 2.0;
   Vec3 kick_vel = Vec3(4, 0, 0);
   Vec2 ball0() const { return robot_pos + 0.1 * unit(heading); }
   bool ball(double t, Vec3* out) const {
@@ -43,6 +44,7 @@ struct Result {
   std::optional<double> kick_detect_t;
   bool chip_at_8 = false;
   bool any_nan = false;
+  double after_touchdown_rmse = 0;  // ball, from the chip's first touchdown on (truth model's hops)
 };
 
 Result run(const Scenario& sc, const test::Rig& rig) {
@@ -73,10 +75,11 @@ Result run(const Scenario& sc, const test::Rig& rig) {
   vf.set_geometry(g);
   Result r;
   const auto frames = rig.run(
-      0, 2.0, [&](double t, Vec3* b) { return sc.ball(t, b); },
+      0, sc.t_end, [&](double t, Vec3* b) { return sc.ball(t, b); },
       [&](double t, std::vector<test::TruthRobot>* o) { sc.robots(t, o); });
-  double se_r = 0, se_o = 0, se_b = 0;
-  int nr = 0, nb = 0;
+  double se_r = 0, se_o = 0, se_b = 0, se_h = 0;
+  int nr = 0, nb = 0, nh = 0;
+  const double t_touch = sc.kick_vel.z() > 0 ? sc.t_kick + ChipBall(sc.ball0(), sc.kick_vel, sc.m).touchdown_time(0) : 1e9;
   for (const auto& f : frames) {
     vf.push_frame(f);
     const Snapshot& s = vf.snapshot(vf.newest_capture());
@@ -97,6 +100,7 @@ Result run(const Scenario& sc, const test::Rig& rig) {
       Vec3 tb;
       sc.ball(s.t, &tb);
       if (s.t > 0.3 && s.t < sc.t_kick - 0.02) se_b += (b.pos.head<2>() - tb.head<2>()).squaredNorm(), ++nb;
+      if (s.t > t_touch) se_h += (b.pos.head<2>() - tb.head<2>()).squaredNorm(), ++nh;
     }
     if (s.ball.kick && !r.kick_detect_t && s.ball.kick->t_start > sc.t_kick - 0.05) r.kick_detect_t = s.t;
     if (r.kick_detect_t && s.t >= sc.t_kick + 8 / 75.0 && s.t < sc.t_kick + 8 / 75.0 + 0.002)
@@ -105,6 +109,7 @@ Result run(const Scenario& sc, const test::Rig& rig) {
   r.robot_rmse = std::sqrt(se_r / std::max(nr, 1));
   r.orient_rmse = std::sqrt(se_o / std::max(nr, 1));
   r.ball_static_rmse = std::sqrt(se_b / std::max(nb, 1));
+  r.after_touchdown_rmse = std::sqrt(se_h / std::max(nh, 1));
   return r;
 }
 
@@ -134,4 +139,23 @@ TEST(VisionFilter, ChipIsClassifiedWithinEightFrames) {
   EXPECT_FALSE(r.any_nan);
   ASSERT_TRUE(r.kick_detect_t.has_value());
   EXPECT_TRUE(r.chip_at_8);
+}
+
+// The later hops are extrapolated from the fitted first one. A ball whose
+// touchdowns take more out of it than the model says (here the truth keeps 0.6 of
+// its horizontal and 0.2 of its vertical speed; the filter's model 0.8 and 0.47)
+// rolls while the model still has it hopping: once the detections leave the
+// model's path, the trackers must carry the ball. (Measured: 4.6 mm after the
+// touchdown with that rule, 14.1 mm without.)
+TEST(VisionFilter, ChipWhoseLaterHopsDifferFromTheModelFollowsTheDetections) {
+  test::Rig rig;
+  Scenario sc;
+  sc.kick_vel = chip_velocity(5.0, 0.8, sc.heading);
+  sc.m.damping_xy_first_hop = 0.6;
+  sc.m.damping_z = 0.2;
+  sc.t_end = 3.0;
+  const Result r = run(sc, rig);
+  EXPECT_FALSE(r.any_nan);
+  EXPECT_TRUE(r.chip_at_8);
+  EXPECT_LT(r.after_touchdown_rmse, 0.008);
 }
