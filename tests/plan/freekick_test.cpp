@@ -84,15 +84,23 @@ TEST(PlanRoutines, ZonesFollowTheBall) {
   EXPECT_TRUE(p.resolve({4.0, -2.0}, f).isApprox(Vec2(3.5, -1.0)));  // mirrored to the ball's side
 }
 
-TEST(PlanRace, AnOpponentInTheLaneCutsThePass) {
-  Field f = Field::division_b();
+namespace {
+// A pass from the ball at the origin (our robot 0 on it) to our robot 1, one opponent.
+FkState one_pass_one_opponent(const Vec2& receiver, const Vec2& opponent) {
   FkState s;
   s.ball = Vec2(0, 0);
   s.n_ours = 2;
   s.ours[0] = fk_test::bot(0, 0, 0);
-  s.ours[1] = fk_test::bot(3, 0, 1);
+  s.ours[1] = fk_test::bot(receiver.x(), receiver.y(), 1);
   s.n_theirs = 1;
-  s.theirs[0] = fk_test::bot(1.5, 2.5, 0);  // far from the lane
+  s.theirs[0] = fk_test::bot(opponent.x(), opponent.y(), 0);
+  return s;
+}
+}  // namespace
+
+TEST(PlanRace, AnOpponentInTheLaneCutsThePass) {
+  Field f = Field::division_b();
+  FkState s = one_pass_one_opponent({3, 0}, {1.5, 2.5});  // the opponent far from the lane
   RaceParams p;
   Kick k{{0, 0}, {3, 0}, 4.0, false};
   RaceResult far = pass_race(s, k, 1, p, f);
@@ -112,13 +120,7 @@ TEST(PlanRace, CalibrationMarginsMoveTheRaceBothWays) {
   // cut_margin: an opponent near (not on) the lane must be that much earlier to take the ball;
   // receive_margin: our receiver meets the ball on its path. A hull on the path still blocks.
   Field f = Field::division_b();
-  FkState s;
-  s.ball = Vec2(0, 0);
-  s.n_ours = 2;
-  s.ours[0] = fk_test::bot(0, 0, 0);
-  s.ours[1] = fk_test::bot(3, 1.1, 1);  // has to come to the receive point
-  s.n_theirs = 1;
-  s.theirs[0] = fk_test::bot(1.5, 0.7, 0);
+  FkState s = one_pass_one_opponent({3, 1.1}, {1.5, 0.7});  // the receiver has to come to the receive point
   Kick k{{0, 0}, {3, 0}, 4.0, false};
   RaceParams p0;
   p0.cut_margin = 0;
