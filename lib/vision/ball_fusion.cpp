@@ -298,6 +298,13 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
         pick = &a;
         break;
       }
+      // A detection the primary's own hypothesis on this camera did not take (a
+      // ghost or a pink blob in a frame that missed the ball) moves the primary
+      // only once its own hypothesis is confirmed by further detections.
+      if (puid && a.uid != puid) {
+        const BallHypothesis* h = tr.find(a.uid);
+        if (!h || h->updates < static_cast<std::uint32_t>(p_.tracker.mature_updates)) continue;
+      }
       if (d < bd) bd = d, pick = &a;
     }
   } else {
