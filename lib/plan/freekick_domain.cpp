@@ -88,6 +88,7 @@ FreeKickDomain::FreeKickDomain(const RoutineBook& book, const OpponentConfig& op
                                SearchOptions opt, RaceParams race, RuleOptions rule_options)
     : book_(book), opp_(opp), rules_(rules, rule_options), opt_(std::move(opt)), race_(race) {
   race_.opp = opp_.model;
+  if (opp_.race) race_.chase = *opp_.race;
 }
 
 MaxqConfig FreeKickDomain::planner_config(std::uint64_t seed, std::uint64_t max_nodes) const {
@@ -198,8 +199,11 @@ double FreeKickDomain::hold_clear(const FkState& s, double hold) const {
   if (!opt_.tackle) return 1.0;
   // The chasers re-plan as the ball stops at the receiver: their reaction delay counts again
   // (with no delay the follow-up shot was predicted at 4 % and scored 12 %, s3-value note).
+  // Who tackles (RaceParams::chase): the `chasers` earliest at the ball run at it; the others
+  // hold their slots and win it only within hold_radius of where they stand.
   const MotionLimits& l = race_.opp;
-  double clear = 1.0;
+  std::array<std::pair<double, int>, kMaxRobots> by_time{};
+  int m = 0;
   for (int j = 0; j < s.n_theirs; ++j) {
     if (j == s.goalie_theirs) continue;
     const Robot& o = s.theirs[static_cast<std::size_t>(j)];
@@ -207,6 +211,16 @@ double FreeKickDomain::hold_clear(const FkState& s, double hold) const {
     double n = d.norm();
     if (n > 3.5) continue;  // cannot matter within a turn
     double t = n <= opt_.tackle_reach ? 0.0 : time_to_reach(o.pos, o.vel, s.ball - d / n * opt_.tackle_reach, l);
+    by_time[static_cast<std::size_t>(m++)] = {t, j};
+  }
+  std::sort(by_time.begin(), by_time.begin() + m);
+  const ChaseRule& rule = race_.chase;
+  double clear = 1.0;
+  for (int i = 0; i < m; ++i) {
+    const auto [t, j] = by_time[static_cast<std::size_t>(i)];
+    if (rule.chasers >= 0 && i >= rule.chasers &&
+        (s.ball - s.theirs[static_cast<std::size_t>(j)].pos).norm() > rule.hold_radius + opt_.tackle_reach)
+      continue;  // holds its slot, out of reach
     clear *= 1.0 - 1.0 / (1.0 + std::exp(-(hold - t) / race_.slack_scale));
   }
   return clear;
@@ -222,7 +236,8 @@ void FreeKickDomain::react(FkState& s, const Vec2& to, double dt, double delay) 
   for (int j = 0; j < s.n_theirs; ++j)
     if (j != s.goalie_theirs) near[static_cast<std::size_t>(m++)] = {(s.theirs[static_cast<std::size_t>(j)].pos - to).squaredNorm(), j};
   std::sort(near.begin(), near.begin() + m);
-  for (int k = 0; k < std::min(m, opt_.chasers); ++k) {
+  const int n_chase = race_.chase.chasers < 0 ? m : std::min(m, race_.chase.chasers);
+  for (int k = 0; k < n_chase; ++k) {
     Robot& o = s.theirs[static_cast<std::size_t>(near[static_cast<std::size_t>(k)].second)];
     Vec2 d = to - o.pos;
     double n = d.norm();

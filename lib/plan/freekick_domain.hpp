@@ -70,7 +70,6 @@ struct SearchOptions {
   // No waiting for the formation after this long [s after the command]: a runner blocked by
   // a defender never "arrives", and waiting for it only lets the defence settle.
   double formation_deadline = 3.0;
-  int chasers = 2;                  // opponents that run at the ball while a pass travels
   // A received ball is held while the holder turns to aim: opponents that reach it within that
   // time take it (lib/sim: a defender's dribbler wins a ball it touches). Measured (s3-value
   // note): without this the follow-up shot was predicted at 19 % and scored 6 %, 38 % of those
@@ -154,8 +153,8 @@ class FreeKickDomain : public Domain<FkState> {
   double pass_speed(const Action& a, const FkState& s) const;
   Vec2 receive_point(int ctx, int r, const FkState& s) const;
   Vec2 aim_point(int ti) const;
-  // Opponents after a pass of `dt` seconds to `to`: the nearest `chasers` run at it (after
-  // their reaction delay), the goalie shifts to cover a shot from there.
+  // Opponents after a pass of `dt` seconds to `to`: the nearest RaceParams::chase.chasers run
+  // at it (after their reaction delay), the goalie shifts to cover a shot from there.
   void react(FkState& s, const Vec2& to, double dt, double delay) const;
   void react(FkState& s, const Vec2& to, double dt) const { react(s, to, dt, race_.opp.reaction_delay); }
   // Chance that nobody takes the held ball at s.ball within `hold` seconds (opponents

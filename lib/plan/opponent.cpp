@@ -77,7 +77,7 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
   OpponentConfig c;
   if (!j.is_object()) throw DataError("expected an object", where);
   for (auto it = j.begin(); it != j.end(); ++it) {
-    static const char* keys[] = {"name", "description", "initial_action", "allow", "deny", "defense", "model", "rewards"};
+    static const char* keys[] = {"name", "description", "initial_action", "allow", "deny", "defense", "model", "race", "rewards"};
     bool ok = false;
     for (const char* k : keys) ok |= it.key() == k;
     if (!ok) throw DataError("unknown field '" + it.key() + "'", where);
@@ -115,6 +115,30 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
     c.model.reaction_delay = num(m, "delay", c.model.reaction_delay, w);
     if (c.model.acc <= 0 || c.model.brake <= 0 || c.model.vel <= 0 || c.model.reaction_delay < 0)
       throw DataError("acc, brake, vel must be > 0 and delay >= 0", w);
+  }
+  if (j.contains("race")) {
+    const json& r = j["race"];
+    std::string w = where + ": race";
+    if (!r.is_object()) throw DataError("expected an object", w);
+    for (auto it = r.begin(); it != r.end(); ++it)
+      if (it.key() != "chase" && it.key() != "chasers" && it.key() != "hold_radius")
+        throw DataError("unknown field '" + it.key() + "'", w);
+    ChaseRule rule;
+    if (r.contains("chase")) {
+      if (!r["chase"].is_string()) throw DataError("expected a string", w + ".chase");
+      rule.chasers = ChaseRule::chasers_of(r["chase"].get<std::string>());
+      if (rule.chasers < 0)
+        throw DataError("unknown chase '" + r["chase"].get<std::string>() + "' (ball, receiver, hold)", w + ".chase");
+    }
+    if (r.contains("chasers")) {
+      if (r.contains("chase")) throw DataError("give chase or chasers, not both", w);
+      if (!r["chasers"].is_number_integer() || r["chasers"].get<int>() < -1 || r["chasers"].get<int>() > kMaxRobots)
+        throw DataError("expected an integer from -1 (all) to 11", w + ".chasers");
+      rule.chasers = r["chasers"].get<int>();
+    }
+    rule.hold_radius = num(r, "hold_radius", rule.hold_radius, w);
+    if (!(rule.hold_radius >= 0) || rule.hold_radius > 5) throw DataError("expected 0 to 5 m", w + ".hold_radius");
+    c.race = rule;
   }
   if (j.contains("rewards")) {
     const json& r = j["rewards"];

@@ -4,10 +4,12 @@
 // change), allow/deny lists of routines, our defence set-up at THEIR free kicks, the model of
 // how THEY react at ours, and the planner's reward weights.
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "plan/defense.hpp"
+#include "plan/race.hpp"
 #include "plan/routines.hpp"
 
 namespace sslkit::plan {
@@ -45,6 +47,9 @@ struct OpponentConfig {
   std::vector<std::string> deny;
   DefenseSetup defense;            // OUR set-up when THEY take a free kick
   MotionLimits model = MotionLimits::opponent();  // how THEIR robots move after our kick (races)
+  // Who of THEM runs for the ball after our kick (JSON "race": {"chase": "ball|receiver|hold"
+  // or "chasers": N, "hold_radius": m}); unset: the planner's RaceParams::chase.
+  std::optional<ChaseRule> race;
   Rewards rewards;
 
   bool allowed(const Routine& r) const;

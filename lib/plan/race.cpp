@@ -38,6 +38,17 @@ int sample_path(const BallTrajectory& traj, const Kick& k, double len, int n, st
   return m;
 }
 
+// Insertion sort of the first n entries (n <= 11: faster than std::sort, and no heap path).
+template <class Less>
+void sort_small(std::array<int, kMaxRobots>& a, int n, Less less) {
+  n = std::clamp(n, 0, kMaxRobots);
+  for (int i = 1; i < n; ++i) {
+    int v = a[static_cast<std::size_t>(i)], k = i;
+    for (; k > 0 && less(v, a[static_cast<std::size_t>(k - 1)]); --k) a[static_cast<std::size_t>(k)] = a[static_cast<std::size_t>(k - 1)];
+    a[static_cast<std::size_t>(k)] = v;
+  }
+}
+
 BallTrajectory make_traj(const Kick& k, const RaceParams& p) {
   double h = k.heading();
   if (k.chip) return BallTrajectory(ChipBall(k.from, chip_velocity(k.speed, p.chip_elevation, h), p.ball));
@@ -45,65 +56,109 @@ BallTrajectory make_traj(const Kick& k, const RaceParams& p) {
 }
 
 // The opponents' part of the race along the samples; fills p_intercept in path order and
-// returns the probability that nobody cut the ball.
+// returns the probability that nobody cut the ball. Who races (RaceParams::chase): the
+// `chasers` opponents with the best free slack (goalie excluded) anywhere on the path; the
+// goalie too on shots (with goalie_bonus); everyone else only within hold_radius of where it
+// stands. A hull on the path blocks whoever it belongs to.
 double opponents_race(const FkState& s, const std::array<Sample, 32>& smp, int m, const RaceParams& p,
-                      RaceResult& r, int goalie, double goalie_bonus, const BallTrajectory& traj, const Kick& k,
-                      double len) {
+                      RaceResult& r, bool shot, const BallTrajectory& traj, const Kick& k, double len) {
   const Vec2 dir = (k.target - k.from).normalized();
+  const Vec2 nrm(-dir.y(), dir.x());
   const double block = p.reach + 0.0215;  // robot hull + ball radius: the ball hits the robot
-  r.n = s.n_theirs;
-  std::array<double, kMaxRobots> p_cut{}, along{};
-  for (int j = 0; j < s.n_theirs; ++j) {
-    const Robot& o = s.theirs[static_cast<std::size_t>(j)];
-    double best = -1e9, best_d = 0;
-    int best_i = -1;
+  const double hold_reach = std::max(0.0, p.chase.hold_radius) + p.reach;
+  const int goalie = s.goalie_theirs;
+  const int n = s.n_theirs;
+  r.n = n;
+  // Per opponent: its best slack chasing freely and holding, and where along the path.
+  struct Cut {
+    double slack = -1e9, d = 0, t = 0;
+    Vec2 at = Vec2::Zero();
+    bool valid = false;
+  };
+  std::array<Cut, kMaxRobots> chase{}, hold{};
+  std::array<bool, kMaxRobots> blocks{};
+  for (int j = 0; j < n; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    const Robot& o = s.theirs[jj];
     // cut_margin: the time an opponent needs beyond reaching the path to take the ball.
-    double bonus = ((j == goalie) ? goalie_bonus : 0.0) - p.cut_margin;
-    for (int i = 0; i < m; ++i) {
-      double dist = std::max(0.0, (smp[static_cast<std::size_t>(i)].p - o.pos).norm() - p.reach);
-      double slack = smp[static_cast<std::size_t>(i)].t - quick_time(dist, p.opp) + bonus;
-      if (slack > best) best = slack, best_i = i, best_d = smp[static_cast<std::size_t>(i)].d;
-    }
+    const double bonus = ((shot && j == goalie) ? p.goalie_bonus : 0.0) - p.cut_margin;
+    const Vec2 rel = o.pos - k.from;
+    const double along_o = rel.dot(dir);
     // A robot whose hull is on the path blocks the ball wherever the ball is low enough there.
-    double along_o = (o.pos - k.from).dot(dir);
-    if (along_o > 0 && along_o < len && std::abs((o.pos - k.from).dot(Vec2(-dir.y(), dir.x()))) <= block) {
+    if (along_o > 0 && along_o < len && std::abs(rel.dot(nrm)) <= block) {
       double tb = traj.time_at_distance(along_o);
       if (std::isfinite(tb) && traj.touchable_at(tb)) {
-        best = 1.0;  // certain: well above any slack scale
-        best_i = 0;
-        best_d = along_o;
-        r.where[static_cast<std::size_t>(j)] = k.from + dir * along_o;
-        r.when[static_cast<std::size_t>(j)] = tb;
-        r.best_slack = std::max(r.best_slack, best);
-        p_cut[static_cast<std::size_t>(j)] = sigmoid(best / p.slack_scale);
-        along[static_cast<std::size_t>(j)] = best_d;
+        blocks[jj] = true;
+        chase[jj] = hold[jj] = {1.0, along_o, tb, k.from + dir * along_o, true};  // 1 s: certain
         continue;
       }
     }
-    if (best_i >= 0 && best > -4 * p.slack_scale - 0.3 && o.vel.squaredNorm() > 0.04) {
+    Cut& c = chase[jj];
+    Cut& h = hold[jj];
+    int best_i = -1;
+    for (int i = 0; i < m; ++i) {
+      const Sample& q = smp[static_cast<std::size_t>(i)];
+      double gap = (q.p - o.pos).norm();
+      double slack = q.t - quick_time(std::max(0.0, gap - p.reach), p.opp) + bonus;
+      if (slack > c.slack) c = {slack, q.d, q.t, q.p, true}, best_i = i;
+      if (gap <= hold_reach && slack > h.slack) h = {slack, q.d, q.t, q.p, true};
+    }
+    // Holding: the path's closest point to the robot (samples are too sparse for a small radius).
+    const double along_c = std::clamp(along_o, 0.0, len);
+    const Vec2 at = k.from + dir * along_c;
+    const double gap = (at - o.pos).norm();
+    if (gap <= hold_reach) {
+      double tb = traj.time_at_distance(along_c);
+      if (std::isfinite(tb) && traj.touchable_at(tb)) {
+        double slack = tb - quick_time(std::max(0.0, gap - p.reach), p.opp) + bonus;
+        if (slack > h.slack) h = {slack, along_c, tb, at, true};
+      }
+    }
+    if (best_i >= 0 && c.slack > -4 * p.slack_scale - 0.3 && o.vel.squaredNorm() > 0.04) {
       // A moving robot close enough to matter: lib/model's bang-bang time with its velocity.
       // (From rest, quick_time is that same time: accelerate along the line, pass through.)
       const Sample& q = smp[static_cast<std::size_t>(best_i)];
       Vec2 to = q.p - o.pos;
       double dn = to.norm();
       Vec2 aim = dn > p.reach ? Vec2(q.p - to / dn * p.reach) : o.pos;
-      best = q.t - time_to_reach(o.pos, o.vel, aim, p.opp) + bonus;
-      r.where[static_cast<std::size_t>(j)] = q.p;
-      r.when[static_cast<std::size_t>(j)] = q.t;
+      c.slack = q.t - time_to_reach(o.pos, o.vel, aim, p.opp) + bonus;
     }
-    r.best_slack = std::max(r.best_slack, best);
-    p_cut[static_cast<std::size_t>(j)] = best_i >= 0 ? sigmoid(best / p.slack_scale) : 0.0;
-    along[static_cast<std::size_t>(j)] = best_d;
+    // Chasing reaches at least what holding does (the samples may step over the closest point).
+    if (h.valid && h.slack > c.slack) c = h;
   }
-  // Earlier cuts win: order by distance along the path (insertion sort, n <= 11).
+  // The chasers: best free slack first (ties by index); the goalie is never one of them.
   std::array<int, kMaxRobots> ord{};
-  for (int j = 0; j < s.n_theirs; ++j) ord[static_cast<std::size_t>(j)] = j;
-  std::sort(ord.begin(), ord.begin() + s.n_theirs, [&](int a, int b) {
+  int n_elig = 0;
+  for (int j = 0; j < n; ++j)
+    if (j != goalie) ord[static_cast<std::size_t>(n_elig++)] = j;
+  sort_small(ord, n_elig, [&](int a, int b) {
+    double sa = chase[static_cast<std::size_t>(a)].slack, sb = chase[static_cast<std::size_t>(b)].slack;
+    return sa > sb || (sa == sb && a < b);
+  });
+  std::array<bool, kMaxRobots> chases{};
+  const int n_chase = p.chase.chasers < 0 ? n_elig : std::min(n_elig, p.chase.chasers);
+  for (int i = 0; i < n_chase; ++i) chases[static_cast<std::size_t>(ord[static_cast<std::size_t>(i)])] = true;
+  // The goalie covers the goal on shots; with chasers < 0 (everyone) it races for passes too.
+  if ((shot || p.chase.chasers < 0) && goalie >= 0 && goalie < n) chases[static_cast<std::size_t>(goalie)] = true;
+
+  std::array<double, kMaxRobots> p_cut{}, along{};
+  for (int j = 0; j < n; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    const Cut& c = chases[jj] || blocks[jj] ? chase[jj] : hold[jj];
+    r.best_slack = std::max(r.best_slack, c.slack);
+    p_cut[jj] = c.valid ? sigmoid(c.slack / p.slack_scale) : 0.0;
+    along[jj] = c.d;
+    r.where[jj] = c.at;
+    r.when[jj] = c.t;
+  }
+  // Earlier cuts win: order by distance along the path (n <= 11).
+  for (int j = 0; j < n; ++j) ord[static_cast<std::size_t>(j)] = j;
+  sort_small(ord, n, [&](int a, int b) {
     return along[static_cast<std::size_t>(a)] < along[static_cast<std::size_t>(b)] ||
            (along[static_cast<std::size_t>(a)] == along[static_cast<std::size_t>(b)] && a < b);
   });
   double clear = 1.0;
-  for (int oi = 0; oi < s.n_theirs; ++oi) {
+  for (int oi = 0; oi < n; ++oi) {
     auto j = static_cast<std::size_t>(ord[static_cast<std::size_t>(oi)]);
     r.p_intercept[j] = clear * p_cut[j];
     r.p_intercepted += r.p_intercept[j];
@@ -113,6 +168,13 @@ double opponents_race(const FkState& s, const std::array<Sample, 32>& smp, int m
 }
 
 }  // namespace
+
+int ChaseRule::chasers_of(const std::string& chase) {
+  if (chase == "ball") return 2;
+  if (chase == "receiver") return 1;
+  if (chase == "hold") return 0;
+  return -1;
+}
 
 double flat_speed_for(double dist, double arrive_speed, double max_speed, const BallParams& prm) {
   // Closed-form inverse of the two-phase model (lib/model's FlatBall): sliding at |acc_slide|
@@ -146,7 +208,7 @@ RaceResult pass_race(const FkState& s, const Kick& k, int receiver, const RacePa
   r.arrival = q;
   std::array<Sample, 32> smp;
   int m = sample_path(traj, k, len, p.samples, smp);
-  double clear = opponents_race(s, smp, m, p, r, -1, 0, traj, k, len);
+  double clear = opponents_race(s, smp, m, p, r, false, traj, k, len);
   const Robot& rc = s.ours[static_cast<std::size_t>(receiver)];
   Vec2 to = q - rc.pos;
   double dn = to.norm();
@@ -187,7 +249,7 @@ RaceResult shot_race(const FkState& s, const Kick& k, const RaceParams& p, const
   bool low = traj.touchable_at(t_at);
   std::array<Sample, 32> smp;
   int m = sample_path(traj, k, len, p.samples, smp);
-  double clear = opponents_race(s, smp, m, p, r, s.goalie_theirs, p.goalie_bonus, traj, k, len);
+  double clear = opponents_race(s, smp, m, p, r, true, traj, k, len);
   // Kick noise: the chance the ball passes between the posts.
   double h = k.heading();
   Vec2 post_hi(gx, f.goal_width / 2 - f.ball_radius), post_lo(gx, -f.goal_width / 2 + f.ball_radius);

@@ -3,8 +3,12 @@
 // (two-phase flat ball, fixed-loss chip hops) against every robot's bang-bang time with its
 // reaction delay; each opponent's chance to cut the ball is a logistic of its best slack
 // (ball time minus robot time, at the points where the ball is low enough to touch).
+// Who races (ChaseRule): only the `chasers` opponents with the best slack run for the ball; the
+// goalie covers the goal on shots; the others hold their slots and take the ball only near
+// where they stand (or where their hull is on the path), as real and modelled defences do.
 // One call is one planner "roll-out". Attacking frame: the opponent goal is at +x.
 #include <array>
+#include <string>
 
 #include "geom/field.hpp"
 #include "model/ball_model.hpp"
@@ -12,6 +16,21 @@
 #include "plan/world.hpp"
 
 namespace sslkit::plan {
+
+// How the defence reacts after our kick, in the race and in the planner's opponent moves.
+// The names of plan::DefenseSetup::Reaction::chase apply (lib/eval/model_defender.cpp plays
+// them): "ball" = the 2 earliest interceptors chase, "receiver" = 1 (markers stay on their
+// men), "hold" = none; the goalie covers shots on the goal line in every case.
+struct ChaseRule {
+  int chasers = 2;           // opponents (goalie excluded) that chase freely; < 0: all of them
+  // [m] The others shift within this of where they stand when the ball comes (a slot moves
+  // with the ball; a holder does not run across the field). Training seeds 1+2 (fast, 100
+  // kicks x 5 built-in models each, s5-race note), planner goals of 1000: every opponent
+  // chasing 74; 2 chasers with 0.3 / 0.5 / 0.8 m: 94 / 95 / 99 (the radius: within noise).
+  double hold_radius = 0.5;
+  // Chasers of a chase name above, -1 for an unknown name.
+  static int chasers_of(const std::string& chase);
+};
 
 struct RaceParams {
   BallParams ball;                                     // lib/model defaults (TIGERs 2025)
@@ -42,6 +61,7 @@ struct RaceParams {
   // it counts as this much earlier in its race (seed 1: receptions predicted 0.71, received 0.9).
   double receive_margin = 0.15;
   double chip_hop_receive = 0.2;  // chance to control a chip that still hops at the receiver
+  ChaseRule chase;                // who runs for the ball (per opponent: OpponentConfig::race)
 };
 
 struct Kick {

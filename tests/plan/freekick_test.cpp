@@ -436,6 +436,8 @@ TEST(PlanOpponent, ShippedOpponentFilesLoadAndLeaveRoutinesToChoose) {
   for (const char* name : {"default", "parsian-like", "erforce-like"}) {
     OpponentConfig c = OpponentConfig::load(std::string(SSLKIT_SOURCE_DIR) + "/data/opponents/" + name + ".json");
     EXPECT_EQ(c.name, name);
+    ASSERT_TRUE(c.race.has_value()) << name;  // who of them races for the ball
+    EXPECT_EQ(c.race->chasers, 2) << name;
     for (Zone z : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf}) {
       int n = 0;
       for (const auto& r : book.routines) n += (r.zone == z && c.allowed(r));
@@ -497,6 +499,30 @@ TEST(PlanFreeKick, AHeldBallIsLostToAChaserWhileTheHolderTurns) {
   // 2.5 m away it cannot get there in time: nearly the same shot.
   EXPECT_GT(far_on.p_success, 0.85 * far_off.p_success);
   EXPECT_NEAR(near_on.p_success + near_on.p_intercepted + near_on.p_out + near_on.p_loose, 1.0, 1e-6);
+}
+
+TEST(PlanFreeKick, OnlyChasersAndNearHoldersTackleAHeldBall) {
+  // A second opponent 0.6 m from the held ball: with one chaser (the nearer one) it holds its
+  // slot and does not take the ball while the holder turns; with everyone chasing it does.
+  // Within the hold radius (0.2 m here, + 0.12 m tackle reach) it tackles as a holder.
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  OpponentConfig opp;
+  const Field& f = rules.field;
+  auto shot = [&](int chasers, double second_dist) {
+    RaceParams rp;
+    rp.chase.chasers = chasers;
+    rp.chase.hold_radius = 0.2;
+    FreeKickDomain dom(book, opp, rules, SearchOptions{}, rp);
+    FkState s = held_ball(f, 0.35);
+    s.n_theirs = 3;
+    s.theirs[2] = fk_test::bot(s.ball.x() + 0.1, s.ball.y() - second_dist, 2);
+    dom.prepare(s, 0);
+    Action shoot{kShoot, FreeKickDomain::pack(kShoot, 0, 0 * 4 + 0)};
+    return dom.race_of(shoot, s).p_success;
+  };
+  EXPECT_GT(shot(1, 0.6), shot(-1, 0.6) + 0.02);
+  EXPECT_LT(shot(1, 0.28), shot(1, 0.6) - 0.02);
 }
 
 TEST(PlanFreeKick, OneTouchValueCountsTheExecutionShare) {
