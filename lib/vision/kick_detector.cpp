@@ -69,14 +69,16 @@ KickEvent KickDetector::make_event(const Candidate& k, const Sample& prev, const
   return e;
 }
 
-bool KickDetector::pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v) const {
+bool KickDetector::pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v,
+                           double window) const {
+  if (window < 0) window = p_.pre_window;
   // Least-squares line through the detections up to `before`.
   double st = 0, stt = 0;
   Vec2 sp = Vec2::Zero(), stp = Vec2::Zero();
   int m = 0;
   for (int i = 0; i < n; ++i) {
     const Sample& q = hist[i];
-    if (q.t > before.t + 1e-9 || q.t < before.t - p_.pre_window) continue;
+    if (q.t > before.t + 1e-9 || q.t < before.t - window) continue;
     const double x = q.t - before.t;
     st += x, stt += x * x, sp += q.pos, stp += x * q.pos, ++m;
   }
@@ -90,7 +92,8 @@ bool KickDetector::pre_fit(const Sample* hist, int n, const Sample& before, Vec2
 bool KickDetector::deviates(const Camera& c, const Sample& before, const Sample& now) {
   if (p_.min_deviation <= 0) return true;
   Vec2 p0, v;
-  if (!pre_fit(c, before, &p0, &v)) return true;  // too little history: the other validators decide
+  if (!pre_fit(c, before, &p0, &v) && !pre_fit(c, before, &p0, &v, p_.pre_window_hidden))
+    return true;  // too little history: the other validators decide
   if ((now.pos - (p0 + v * (now.t - before.t))).norm() > p_.min_deviation) return true;
   ++s_.no_deviation;
   return false;
@@ -203,6 +206,9 @@ std::optional<KickEvent> KickDetector::observe_launch(Camera& c, const Sample& n
     if (!rest || !pre_fit(all_.data(), all_n_, *rest, &p_in, &v_in)) return std::nullopt;
   }
   if (first.t - rest->t > p_.max_gap || rest->t - last_kick_ <= p_.release_quiet) return std::nullopt;
+  // A track faster than any ball is no track (the ball was placed, or detections of
+  // two balls mixed): nothing to leave.
+  if (v_in.norm() > p_.max_speed) return std::nullopt;
   auto off = [&](const Sample& q) { return Vec2(q.pos - (p_in + v_in * (q.t - rest->t))); };
   const Vec2 o1 = off(first), o2 = off(now);
   if (o2.norm() < p_.launch_dev || o1.norm() < (own ? p_.launch_dev_first : p_.launch_dev_handover)) return std::nullopt;
@@ -213,28 +219,37 @@ std::optional<KickEvent> KickDetector::observe_launch(Camera& c, const Sample& n
   const double a1 = std::abs(wrap_angle(angle_of(o1) - angle_of(dv)));
   const double a2 = std::abs(wrap_angle(angle_of(o2) - angle_of(dv)));
   if (a1 > p_.launch_agree || a2 > p_.launch_agree) return std::nullopt;
-  // The robot at the contact: nearest to the ball on the track at rest->t, within
-  // contact_dist, and the change points away from it.
-  const FusedRobot* who = nullptr;
-  double bd = p_.contact_dist;
-  Vec2 rp = Vec2::Zero();
-  for (const auto& r : robots) {
-    const Vec2 q = r.state.pos + r.state.vel * (rest->t - r.state.t);
-    const double d = (q - p_in).norm();
-    if (d < bd) bd = d, who = &r, rp = q;
-  }
-  if (!who) return std::nullopt;
-  const Vec2 normal = p_in - rp;
-  if (normal.norm() < 1e-6 || std::abs(wrap_angle(angle_of(dv) - angle_of(normal))) > p_.launch_max_angle)
-    return std::nullopt;
   // Back-track: the time at which the new line is closest to the old track.
   const Vec2 d_rest = now.pos + v_out * (rest->t - now.t) - p_in;
   double tk = rest->t - d_rest.dot(dv) / dv.squaredNorm();
   tk = std::clamp(tk, rest->t - 0.5 * (first.t - rest->t), first.t);
+  const Vec2 kick_pos = p_in + v_in * (tk - rest->t);
+  // The robot at the contact: nearest to the ball within contact_dist, and the
+  // change points away from it. Where it was at rest->t (the last detection on the
+  // track) or at the back-tracked kick time, whichever is nearer: when the robot hid
+  // the ball from every camera while it drove up to it (a gap of several frames),
+  // it touched the ball only at the kick, well after rest->t.
+  const FusedRobot* who = nullptr;
+  double bd = p_.contact_dist;
+  Vec2 normal = Vec2::Zero();
+  for (const auto& r : robots) {
+    const Vec2 q_rest = r.state.pos + r.state.vel * (rest->t - r.state.t);
+    const Vec2 q_kick = r.state.pos + r.state.vel * (tk - r.state.t);
+    const double d_r = (q_rest - p_in).norm();
+    const double d_k = p_.launch_robot_at_kick ? (q_kick - kick_pos).norm() : 1e9;
+    if (std::min(d_r, d_k) < bd) {
+      bd = std::min(d_r, d_k);
+      who = &r;
+      normal = d_r <= d_k ? Vec2(p_in - q_rest) : Vec2(kick_pos - q_kick);
+    }
+  }
+  if (!who) return std::nullopt;
+  if (normal.norm() < 1e-6 || std::abs(wrap_angle(angle_of(dv) - angle_of(normal))) > p_.launch_max_angle)
+    return std::nullopt;
   KickEvent e;
   e.t_detect = now.t;
   e.t_kick = tk;
-  e.pos = p_in + v_in * (tk - rest->t);
+  e.pos = kick_pos;
   e.vel = (now.pos - e.pos) / std::max(now.t - tk, 1e-4);
   if (e.vel.norm() > p_.max_speed) e.vel = v_out;
   e.team = who->team;
@@ -258,6 +273,8 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
   }
   const Sample now{t, pos};
   std::optional<KickEvent> result;
+  const double last_kick_before = last_kick_;
+  const KickDetectorStats stats_before = s_;
   if (c.n > 0) {
     const Sample& prev = c.hist[c.n - 1];
     const double dt = now.t - prev.t;
@@ -352,6 +369,18 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
   // The launch and contact cues only for kicks the pair rules did not take.
   if (p_.launch && !result) result = observe_launch(c, now, robots);
   if (p_.release && c.n > 0 && !result) result = observe_release(c, now, robots);
+  // A kick back-tracked to before the last kick was detected, or detected within
+  // min_interval of it, is that kick seen again, not a new one: after a long
+  // back-track (across frames in which a robot hid the ball) min_interval after the
+  // kick time ends while the ball is still leaving the robot.
+  if (p_.same_kick_check && result &&
+      (result->t_kick <= last_detect_ || result->t_detect - last_detect_ < p_.min_interval)) {
+    last_kick_ = last_kick_before;
+    s_ = stats_before;
+    ++s_.same_kick;
+    result.reset();
+  }
+  if (result) last_detect_ = result->t_detect;
   // Push into the short history.
   if (c.n == static_cast<int>(c.hist.size())) {
     std::rotate(c.hist.begin(), c.hist.begin() + 1, c.hist.end());

@@ -60,6 +60,11 @@ struct KickDetectorParams {
   double min_deviation = 0.02;   // [m]
   int pre_samples = 3;           // [1]
   double pre_window = 0.08;      // [s]
+  // If this camera saw the ball too little within pre_window (a robot driving up to
+  // it hid it for a few frames), the deviation check fits the detections within
+  // this longer window: without it, a robot passing a resting ball it had hidden
+  // looked like a kick (most false kicks of the simulator runs).
+  double pre_window_hidden = 0.2;  // [s]
   // Contact cue (see above). Noise at 3 mm over 3 frames gives ~0.12 m/s of
   // spurious relative speed; release_speed is ~2.5 sigma of that.
   bool release = true;                // enable the contact cue
@@ -90,6 +95,14 @@ struct KickDetectorParams {
   double launch_min_gain = 0.8;       // velocity change over ground [m/s]
   double launch_max_angle = 0.7;      // velocity change vs the contact normal [rad]
   double launch_agree = 0.5;          // velocity change vs each detection's offset from the track [rad]
+  // The launch cue's robot is looked for where it was at the back-tracked kick time
+  // too (not only at the last detection on the track): a robot driving up to the ball
+  // hides it from the camera for several frames and touches it only at the end.
+  bool launch_robot_at_kick = true;
+  // A kick back-tracked to before the previous kick's detection, or detected within
+  // min_interval of it, is that kick seen again (after a long back-track min_interval
+  // from the kick time can end while the ball is still leaving its kicker).
+  bool same_kick_check = true;
 };
 
 struct KickEvent {
@@ -109,6 +122,7 @@ struct KickDetectorStats {
   std::uint64_t releases = 0;    // kicks found by the contact cue (included in kicks)
   std::uint64_t launches = 0;    // kicks found by the launch cue (included in kicks)
   std::uint64_t no_deviation = 0;  // would-be kicks refused: the ball kept its motion over ground
+  std::uint64_t same_kick = 0;     // would-be kicks refused: back-tracked to before the last kick's detection
 };
 
 class KickDetector {
@@ -158,10 +172,11 @@ class KickDetector {
   // The newest detection `now` is off the ball's motion before `before` (see min_deviation).
   bool deviates(const Camera& c, const Sample& before, const Sample& now);
   // Line fit of this camera's detections up to `before` (position at before.t, velocity).
-  bool pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v) const {
-    return pre_fit(c.hist.data(), c.n, before, p0, v);
+  bool pre_fit(const Camera& c, const Sample& before, Vec2* p0, Vec2* v, double window = -1) const {
+    return pre_fit(c.hist.data(), c.n, before, p0, v, window);
   }
-  bool pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v) const;
+  // window < 0: pre_window.
+  bool pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v, double window = -1) const;
   std::optional<KickEvent> observe_release(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
   std::optional<KickEvent> observe_launch(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
 
@@ -171,7 +186,8 @@ class KickDetector {
   // when the camera that sees the launch saw too little before it (hand-over).
   std::array<Sample, 16> all_{};
   int all_n_ = 0;
-  double last_kick_ = -1e300;
+  double last_kick_ = -1e300;    // back-tracked time of the last kick [s]
+  double last_detect_ = -1e300;  // ... and the detection that found it [s]
   KickDetectorStats s_;
 };
 

@@ -410,3 +410,105 @@ TEST(VisionKickDetector, LaunchCueIgnoresCarriedBallsAndSingleOutliers) {
   // before and after the launch cue); not the launch cue's doing.
   std::cout << "kicks by any rule on carried balls: " << kicks << "\n";
 }
+
+// A kicker driving up to a resting ball hides it from the camera for a few frames
+// (seed 9 at 712.9 s, seed 201 at 692.97 s): the last detection on the track is
+// seen while the robot is still > contact_dist away, the next one after the kick.
+// The launch cue must take the robot where it was at the back-tracked kick time,
+// and the kick time must be that of the contact (the scorer matches within 50 ms),
+// and the same kick must not be found a second time when the pair rules see the
+// ball leave 0.1 s after the back-tracked time. 3 mm noise.
+namespace {
+struct HiddenResult {
+  int total = 0, detected = 0, on_time = 0, extra = 0;
+  double worst = 0;
+};
+HiddenResult hidden_kicks(const KickDetectorParams& p) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  HiddenResult res;
+  for (int trial = 0; trial < 40; ++trial) {
+    Rng rng(4400 + trial);
+    KickDetector det(p);
+    const double v_r = 1.5 + 1.5 * trial / 39.0;      // robot speed [m/s]
+    // Odd trials: a slow separation (a collision or a soft kick of a robot driving on
+    // with the ball): the ball stays hidden until well after the kick.
+    const bool slow = trial % 2 == 1;
+    const double ks = slow ? rng.uniform(0.6, 1.0) : rng.uniform(2.0, 5.0);  // relative to the robot [m/s]
+    const double heading = rng.uniform(-3, 3);
+    const Vec2 h = unit(heading);
+    const Vec2 b0(0.4, -0.3);
+    const Vec2 rc = b0 - 0.1 * h;                     // robot centre at the kick
+    const double t_kick = 1.0 + rng.uniform(0, dt);
+    const FlatBall ball = FlatBall::kicked(b0, (v_r + ks) * h, m);
+    int kicks = 0;
+    bool on_time = false;
+    for (double t = 0.6; t < 1.4; t += dt) {
+      const Vec2 robot = rc + v_r * (t - t_kick) * h;
+      const Vec2 truth = t < t_kick ? b0 : ball.pos_at(t - t_kick);
+      // Hidden while the robot is within 0.17 m of the resting ball, and until the
+      // kicked ball is 0.15 m (slow: 0.13 m) from the robot centre.
+      if (t < t_kick ? (robot - b0).norm() < 0.17 : (truth - robot).norm() < (slow ? 0.13 : 0.15)) continue;
+      FusedRobot r = kicker_at(robot + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)), heading, t)[0];
+      r.state.vel = v_r * h + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
+      if (auto ev = det.observe(0, t, truth + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r})) {
+        ++kicks;
+        if (kicks == 1) {
+          res.worst = std::max(res.worst, std::abs(ev->t_kick - t_kick));
+          on_time = std::abs(ev->t_kick - t_kick) < 0.025 && ev->t_detect - t_kick < 0.15;
+        }
+      }
+    }
+    ++res.total;
+    res.detected += kicks > 0;
+    res.on_time += on_time;
+    res.extra += std::max(0, kicks - 1);
+  }
+  return res;
+}
+}  // namespace
+
+TEST(VisionKickDetector, KickBehindTheRobotIsBacktrackedToTheContact) {
+  const HiddenResult with = hidden_kicks(KickDetectorParams{});
+  KickDetectorParams old_robot;
+  old_robot.launch_robot_at_kick = false;
+  const HiddenResult without = hidden_kicks(old_robot);
+  std::cout << "kicks behind the robot: " << with.detected << "/" << with.total << " found, " << with.on_time
+            << " on time (worst first kick time " << with.worst << " s), " << with.extra
+            << " found twice; robot at the last detection only: " << without.on_time << " on time\n";
+  // Measured: 38 found, 36 within 25 ms (the two others 23 ms, by the pair rules), none twice;
+  // robot at the last detection only: 2 on time.
+  EXPECT_GE(with.detected, with.total - 3);
+  EXPECT_GE(with.on_time, with.total - 5);
+  EXPECT_EQ(with.extra, 0);
+  EXPECT_LE(without.on_time, with.total / 4);  // the part that matters (else the test proves nothing)
+}
+
+// Seed 9 at 712.91 s, noise-free: a robot at 2.9 m/s drives into the resting ball,
+// which it hides for 94 ms; the launch cue finds it at the second detection after it
+// reappears, back-tracked to the contact, 83 ms after it. One frame later the pair
+// rules see the ball leave the robot, 100.3 ms after the back-tracked time (past
+// min_interval), and back-track to before the first kick was detected: that is the
+// same kick, not a second one.
+TEST(VisionKickDetector, SameKickIsNotFoundTwiceAfterALongBacktrack) {
+  auto run = [](const KickDetectorParams& p) {
+    BallParams m;
+    KickDetector det(p);
+    const Vec2 b0(2.7368, -3.4724), vr(2.92, -0.70), r0(2.6549, -3.4147);  // robot at the contact (t = 0)
+    const FlatBall ball = FlatBall::kicked(b0, Vec2(2.60, -1.68), m);
+    std::vector<KickEvent> out;
+    for (double t : {-0.0639, -0.0505, -0.0371, -0.0237, 0.0698, 0.0831, 0.0965, 0.1098, 0.1232, 0.1366}) {
+      FusedRobot r = kicker_at(r0 + vr * t, -0.57, 10 + t)[0];
+      r.state.vel = vr;
+      if (auto ev = det.observe(2, 10 + t, t < 0 ? b0 : ball.pos_at(t), {r})) out.push_back(*ev);
+    }
+    return out;
+  };
+  const std::vector<KickEvent> with = run(KickDetectorParams{});
+  ASSERT_EQ(with.size(), 1u);
+  EXPECT_NEAR(with[0].t_kick, 10.0, 0.01);
+  KickDetectorParams no_check;
+  no_check.same_kick_check = false;
+  EXPECT_EQ(run(no_check).size(), 2u);  // the check is what stops the second one
+}
+
