@@ -92,7 +92,8 @@ bool KickDetector::pre_fit(const Sample* hist, int n, const Sample& before, Vec2
 bool KickDetector::deviates(const Camera& c, const Sample& before, const Sample& now) {
   if (p_.min_deviation <= 0) return true;
   Vec2 p0, v;
-  if (!pre_fit(c, before, &p0, &v) && !pre_fit(c, before, &p0, &v, p_.pre_window_hidden))
+  if (!pre_fit(c, before, &p0, &v) && !pre_fit(c, before, &p0, &v, p_.pre_window_hidden) &&
+      !pre_fit(all_.data(), all_n_, before, &p0, &v, p_.pre_window_hidden))
     return true;  // too little history: the other validators decide
   if ((now.pos - (p0 + v * (now.t - before.t))).norm() > p_.min_deviation) return true;
   ++s_.no_deviation;

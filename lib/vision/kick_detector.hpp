@@ -61,9 +61,10 @@ struct KickDetectorParams {
   int pre_samples = 3;           // [1]
   double pre_window = 0.08;      // [s]
   // If this camera saw the ball too little within pre_window (a robot driving up to
-  // it hid it for a few frames), the deviation check fits the detections within
-  // this longer window: without it, a robot passing a resting ball it had hidden
-  // looked like a kick (most false kicks of the simulator runs).
+  // it hid it for a few frames), the deviation check fits this camera's detections
+  // within this longer window, else all cameras' (this one lost the ball for longer
+  // than max_gap): without it, a robot passing a resting ball it had hidden looked
+  // like a kick (most false kicks of the simulator runs).
   double pre_window_hidden = 0.2;  // [s]
   // Contact cue (see above). Noise at 3 mm over 3 frames gives ~0.12 m/s of
   // spurious relative speed; release_speed is ~2.5 sigma of that.

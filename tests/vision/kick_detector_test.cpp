@@ -512,3 +512,41 @@ TEST(VisionKickDetector, SameKickIsNotFoundTwiceAfterALongBacktrack) {
   EXPECT_EQ(run(no_check).size(), 2u);  // the check is what stops the second one
 }
 
+// A robot driving past a resting ball at 0.12 m hides it from the camera for a few
+// frames; once it has passed, the ball moves relative to the robot as if kicked
+// (seeds 3, 5, 10 at 3 mm: false kicks). The deviation check must then fit the
+// resting ball's detections from before the robot hid it (pre_window_hidden);
+// with the short window only, it had nothing to fit and let the pair rules fire.
+namespace {
+int passing_false_kicks(double pre_window_hidden) {
+  const double dt = 1 / 75.0;
+  int kicks = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Rng rng(5100 + trial);
+    KickDetectorParams p;
+    p.pre_window_hidden = pre_window_hidden;
+    KickDetector det(p);
+    const double drive = rng.uniform(-3, 3);
+    const Vec2 d = unit(drive), side(-d.y(), d.x());
+    const double u = 1.2 + 1.3 * trial / 39.0;  // robot speed [m/s]
+    const Vec2 b0(0.3, -0.2);
+    const double lateral = rng.uniform(0.115, 0.13);
+    for (double t = 0.5; t < 1.5; t += dt) {
+      const Vec2 robot = b0 + lateral * side + u * (t - 1.0) * d;
+      if ((robot - b0).norm() < 0.145) continue;  // hidden by the robot
+      FusedRobot r = kicker_at(robot + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)), drive + 1.0, t)[0];
+      r.state.vel = u * d + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
+      kicks += det.observe(0, t, b0 + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r}).has_value();
+    }
+  }
+  return kicks;
+}
+}  // namespace
+
+TEST(VisionKickDetector, NoKickWhenARobotPassesABallItHid) {
+  const int with = passing_false_kicks(KickDetectorParams{}.pre_window_hidden);
+  const int without = passing_false_kicks(0.0);
+  std::cout << "robot passing a ball it hid: " << with << " false kicks in 40 (short window only: " << without << ")\n";
+  EXPECT_LE(with, 2);     // measured 1 (a noisy fit extrapolated across a 93 ms gap)
+  EXPECT_GE(without, 8);  // measured 14: the longer window is what stops them
+}
