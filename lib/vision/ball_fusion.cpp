@@ -23,6 +23,7 @@ BallTrackerStats BallFusion::tracker_stats() const {
     s.clutter += t->stats().clutter;
     s.new_tracks += t->stats().new_tracks;
     s.evicted += t->stats().evicted;
+    s.retracted += t->stats().retracted;
   }
   return s;
 }

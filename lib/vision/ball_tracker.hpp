@@ -9,6 +9,7 @@
 // Clutter: a detection with more than clutter_count others within clutter_radius
 // in the same frame (hands, feet, a shirt) is dropped, as ER-Force does.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "geom/vec.hpp"
@@ -42,6 +43,17 @@ struct BallHypothesis {
   std::uint32_t updates = 0;
   Vec2 last_raw = Vec2::Zero();   // newest detection claimed [m]
   bool maneuver = false;          // the newest innovation was large (kick, bounce)
+  // When the newest update of an established track was such a jump, the state
+  // before it: the next detection decides whether the jump was the ball (a kick,
+  // a bounce: it follows the new state) or a false blob in a frame that missed
+  // the ball (it follows the old one, and the jump is taken back).
+  struct Before {
+    CvAxis x, y;
+    double t = 0;
+    std::uint32_t updates = 0;
+    Vec2 last_raw = Vec2::Zero();
+  };
+  std::optional<Before> before;
 
   Vec2 pos_at(double t_) const;
   Vec2 vel() const { return {x.vel(), y.vel()}; }
@@ -55,6 +67,9 @@ struct BallAssociation {
   double t;
   Vec2 raw;
   bool new_track;
+  // This detection took back the hypothesis' previous update (a false blob, see
+  // BallHypothesis::before): its time, or a negative value if none.
+  double t_retracted = -1;
 };
 
 struct BallTrackerStats {
@@ -62,6 +77,7 @@ struct BallTrackerStats {
   std::uint64_t clutter = 0;
   std::uint64_t new_tracks = 0;
   std::uint64_t evicted = 0;   // a track replaced because the camera had too many
+  std::uint64_t retracted = 0; // jumps taken back (the next detection followed the old state)
 };
 
 class CameraBallTracker {
@@ -88,6 +104,7 @@ class CameraBallTracker {
   struct Pair {
     double d;
     int det, hyp;
+    bool before;  // measured against the state before the hypothesis' last jump
   };
   std::vector<Pair> pairs_;
   std::vector<int> det_used_, hyp_used_;

@@ -2,6 +2,7 @@
 // Template part of ball_tracker.hpp (association with a caller-given deceleration).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sslkit::vision {
 
@@ -31,10 +32,23 @@ void CameraBallTracker::process(double t, const std::vector<BallDetection>& ball
     const Vec2 acc = decel(h.uid, h.vel(), dt);
     const Vec2 pred = h.pos_at(t) + 0.5 * acc * dt * dt;
     const double gate = std::clamp(p.gate_speed * dt, p.gate_min, p.gate_max);
+    // The state before the last jump, predicted the same way.
+    Vec2 bpred = pred;
+    double bgate = -1;
+    if (h.before) {
+      const BallHypothesis::Before& b = *h.before;
+      const double bdt = std::max(0.0, t - b.t);
+      const Vec2 bvel(b.x.vel(), b.y.vel());
+      const Vec2 bacc = decel(h.uid, bvel, bdt);
+      bpred = Vec2(b.x.pos_ahead(bdt), b.y.pos_ahead(bdt)) + 0.5 * bacc * bdt * bdt;
+      bgate = std::clamp(p.gate_speed * bdt, p.gate_min, p.gate_max);
+    }
     for (int i = 0; i < nd; ++i) {
       if (!keep_[i]) continue;
       const double d = (balls[i].pos - pred).norm();
-      if (d <= gate) pairs_.push_back({d, i, k});
+      const double db = bgate >= 0 ? (balls[i].pos - bpred).norm() : std::numeric_limits<double>::infinity();
+      if (db < d && db <= bgate) pairs_.push_back({db, i, k, true});
+      else if (d <= gate) pairs_.push_back({d, i, k, false});
     }
   }
   std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
@@ -44,6 +58,18 @@ void CameraBallTracker::process(double t, const std::vector<BallDetection>& ball
     if (det_used_[pr.det] || hyp_used_[pr.hyp]) continue;
     det_used_[pr.det] = hyp_used_[pr.hyp] = 1;
     BallHypothesis& h = h_[pr.hyp];
+    double t_retracted = -1;
+    if (pr.before) {
+      // The detection follows the old state: the jump was a false blob; take it back.
+      t_retracted = h.t;
+      h.x = h.before->x;
+      h.y = h.before->y;
+      h.t = h.before->t;
+      h.updates = h.before->updates;
+      h.last_raw = h.before->last_raw;
+      ++s_.retracted;
+    }
+    h.before.reset();
     const double dt = std::max(0.0, t - h.t);
     const Vec2 acc = decel(h.uid, h.vel(), dt);
     const Vec2 z = balls[pr.det].pos;
@@ -51,6 +77,8 @@ void CameraBallTracker::process(double t, const std::vector<BallDetection>& ball
     const Vec2 pred = h.pos_at(t) + 0.5 * acc * dt * dt;
     const double sig = std::sqrt(h.pos_var_at(t, p.sigma_acc) + p.sigma_pos * p.sigma_pos);
     h.maneuver = (z - pred).norm() > p.innovation_kick * sig && (z - pred).norm() > 3 * p.sigma_pos;
+    if (h.maneuver && h.updates >= static_cast<std::uint32_t>(p.mature_updates))
+      h.before = BallHypothesis::Before{h.x, h.y, h.t, h.updates, h.last_raw};
     const double sa = h.maneuver ? p.sigma_acc_kick : p.sigma_acc;
     h.x.predict(dt, sa, acc.x());
     h.y.predict(dt, sa, acc.y());
@@ -63,7 +91,7 @@ void CameraBallTracker::process(double t, const std::vector<BallDetection>& ball
     h.t = t;
     h.last_raw = z;
     ++h.updates;
-    out->push_back({h.uid, camera_, t, z, false});
+    out->push_back({h.uid, camera_, t, z, false, t_retracted});
   }
   for (int i = 0; i < nd; ++i) {
     if (!keep_[i] || det_used_[i]) continue;
@@ -84,7 +112,7 @@ void CameraBallTracker::process(double t, const std::vector<BallDetection>& ball
     h.last_raw = balls[i].pos;
     h_.push_back(h);
     ++s_.new_tracks;
-    out->push_back({h.uid, camera_, t, balls[i].pos, true});
+    out->push_back({h.uid, camera_, t, balls[i].pos, true, -1});
   }
 }
 

@@ -66,3 +66,55 @@ TEST(VisionBallTracker, ExpiresUnseenHypotheses) {
   tr.expire(0.6);
   EXPECT_TRUE(tr.hypotheses().empty());
 }
+
+// A rolling ball, one frame that missed it and saw a false blob inside the gate:
+// the blob bends the track for a frame, the next detection follows the old state,
+// and the jump is taken back (without it the track is lost and restarted).
+TEST(VisionBallTracker, FalseBlobInAMissedFrameIsTakenBack) {
+  BallTrackerParams p;
+  CameraBallTracker tr(p, 0);
+  std::uint64_t uid = 1;
+  Rng rng(7);
+  std::vector<BallAssociation> a;
+  const double dt = 1 / 75.0;
+  const auto truth = [](double t) { return Vec2(1.0 * t - 0.15 * t * t, 0); };
+  int retracted = 0;
+  for (int k = 0; k < 90; ++k) {
+    const double t = k * dt;
+    std::vector<BallDetection> d(1);
+    if (k == 60) continue;  // missed
+    d[0].pos = k == 61 ? truth(t) + Vec2(0.1, 0.3) : truth(t) + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015));
+    a.clear();
+    tr.process(t, d, &uid, roll, &a);
+    ASSERT_EQ(a.size(), 1u);
+    retracted += a[0].t_retracted >= 0;
+    if (k > 61) EXPECT_EQ(a[0].uid, 1u) << "frame " << k;
+  }
+  EXPECT_EQ(retracted, 1);
+  EXPECT_EQ(tr.stats().retracted, 1u);
+  EXPECT_EQ(tr.stats().new_tracks, 1u);
+  ASSERT_EQ(tr.hypotheses().size(), 1u);
+  EXPECT_LT((tr.hypotheses()[0].pos_at(89 * dt) - truth(89 * dt)).norm(), 0.003);
+}
+
+// A kick: the jump is real, the next detections follow the new state, nothing is taken back.
+TEST(VisionBallTracker, KickIsNotTakenBack) {
+  BallTrackerParams p;
+  CameraBallTracker tr(p, 0);
+  std::uint64_t uid = 1;
+  Rng rng(8);
+  std::vector<BallAssociation> a;
+  const double dt = 1 / 75.0, t_kick = 0.5;
+  for (int k = 0; k < 60; ++k) {
+    const double t = k * dt;
+    const Vec2 b = t < t_kick ? Vec2(0, 0) : Vec2(5.0 * (t - t_kick), 0);
+    std::vector<BallDetection> d(1);
+    d[0].pos = b + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015));
+    a.clear();
+    tr.process(t, d, &uid, roll, &a);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_LT(a[0].t_retracted, 0) << "frame " << k;
+    EXPECT_EQ(a[0].uid, 1u) << "frame " << k;
+  }
+  EXPECT_EQ(tr.stats().retracted, 0u);
+}
