@@ -119,6 +119,16 @@ bool VisionScorer::truth_at(double t, Truth* out, double* accel) const {
   return true;
 }
 
+bool VisionScorer::truth_continuous(double t0, double t1, double max_gap) const {
+  if (truth_.empty() || t0 < truth_.front().t || t1 > truth_.back().t) return false;
+  auto it = std::upper_bound(truth_.begin(), truth_.end(), t0, [](double x, const Truth& s) { return x < s.t; });
+  for (; it != truth_.end() && (it - 1)->t < t1; ++it)
+    if (it->t - (it - 1)->t > max_gap) return false;
+  for (double tj : teleports_)
+    if (tj > t0 && tj <= t1) return false;
+  return true;
+}
+
 void VisionScorer::find_true_kicks() {
   kicks_found_ = true;
   for (std::size_t i = 1; i < truth_.size(); ++i) {
@@ -322,6 +332,11 @@ VisionScore VisionScorer::finish() {
       }
     }
     if (k.chip && k.apex >= o_.chip_apex) {
+      // Read time beyond the end of this flight in the truth: nothing to classify (4 truth samples).
+      if (!truth_continuous(k.t_true, k.t_true + o_.chip_frames * frame, 0.04)) {
+        ++s_.chips_unreadable;
+        continue;
+      }
       ++s_.chips_counted;
       if (k.chip_at_frames.value_or(false)) ++s_.chips_correct;
     } else if (!k.chip && k.speed >= o_.min_kick_speed) {
@@ -425,8 +440,11 @@ std::string score_table(const VisionScore& s) {
                 static_cast<unsigned long long>(s.deflection_detected),
                 static_cast<unsigned long long>(s.deflection_counted));
   o << line;
-  std::snprintf(line, sizeof line, "chips: %llu/%llu classified chip in time; flat kicks called chip: %llu/%llu\n",
+  std::snprintf(line, sizeof line,
+                "chips: %llu/%llu classified chip in time (%llu more left out: the truth ends before the read "
+                "time); flat kicks called chip: %llu/%llu\n",
                 static_cast<unsigned long long>(s.chips_correct), static_cast<unsigned long long>(s.chips_counted),
+                static_cast<unsigned long long>(s.chips_unreadable),
                 static_cast<unsigned long long>(s.flats_called_chip), static_cast<unsigned long long>(s.flats_counted));
   o << line;
   return o.str();
@@ -454,7 +472,8 @@ std::string score_json(const VisionScore& s) {
                 {"recall", s.kick_recall},            {"delay_median_frames", s.kick_delay_median},
                 {"delay_p95_frames", s.kick_delay_p95}, {"false", s.false_kicks},
                 {"chips_counted", s.chips_counted},   {"chips_correct", s.chips_correct},
-                {"flats_counted", s.flats_counted},   {"flats_called_chip", s.flats_called_chip}};
+                {"flats_counted", s.flats_counted},   {"flats_called_chip", s.flats_called_chip},
+                {"chips_unreadable", s.chips_unreadable}};
   j["kicks"]["kicker"] = {{"counted", s.kicker_counted}, {"detected", s.kicker_detected},
                           {"recall", s.kicker_recall}, {"delay_median_frames", s.kicker_delay_median}};
   j["kicks"]["collision"] = {{"counted", s.collision_counted}, {"detected", s.collision_detected},

@@ -124,6 +124,10 @@ struct VisionScore {
   std::uint64_t deflection_counted = 0, deflection_detected = 0;  // deflections, >= min_kick_speed after
   std::vector<FalseKick> false_kick_list;
   std::uint64_t chips_counted = 0, chips_correct = 0;
+  // Chips (apex >= chip_apex) whose truth stops or jumps before the read time (a scenario ends or
+  // the simulator places the ball within chip_frames of the kick): no output can exist to read,
+  // so they are left out of chips_counted and counted here.
+  std::uint64_t chips_unreadable = 0;
   std::uint64_t flats_counted = 0, flats_called_chip = 0;
 };
 
@@ -155,6 +159,8 @@ class VisionScorer {
     std::vector<std::pair<double, bool>> chip;  // (output time, chip flag)
   };
   bool truth_at(double t, Truth* out, double* accel) const;
+  // Truth without a gap longer than max_gap and without a placement over [t0, t1].
+  bool truth_continuous(double t0, double t1, double max_gap) const;
   void find_true_kicks();
   void score_world(const WorldState& w);
 

@@ -139,3 +139,58 @@ TEST(VisionScore, CollisionDetectionsAreNotFalseKicks) {
   ASSERT_EQ(s.false_kick_list.size(), 1u);
   EXPECT_NEAR(s.false_kick_list[0].t_start, tk + 2.97, 1e-9);
 }
+
+// A chip is read chip_frames after the kick. When the truth ends (a scenario's last frame)
+// before that time, no output can exist to read: the chip is left out (chips_unreadable), not
+// counted as missed; with the truth running on, the same chip and outputs count as correct.
+TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
+  sim::World w;
+  const int r = w.add_robot(sim::TeamColor::kBlue, 3, Vec2(0, 0), 0);
+  w.teleport_ball(Vec3(0.35, 0, 0));
+  sim::SimCommand cmd = sim::SimCommand::local({1.0, 0}, 0);
+  cmd.kick_speed = 5.0;
+  cmd.kick_angle = 0.7853981633974483;
+  w.set_command(r, cmd);
+  std::vector<WorldState> truth;
+  for (int i = 0; i < 1500; ++i) {
+    if (i % 10 == 0) {
+      truth.emplace_back();
+      w.to_truth(&truth.back());
+    }
+    w.step();
+    if (i == 600) w.set_command(r, sim::SimCommand::stop());
+  }
+  VisionScorer probe(ScoreOptions{});
+  for (const auto& s : truth) probe.add_truth(s);
+  const VisionScore found = probe.finish();
+  ASSERT_EQ(found.kicks.size(), 1u);
+  ASSERT_TRUE(found.kicks[0].chip);
+  ASSERT_GE(found.kicks[0].apex, 0.3);
+  const double tk = found.kicks[0].t_true;
+  const double frame = 1.0 / 75;
+  // The fusion's outputs: a chip from 2 frames after the kick, every frame, to `t_end`.
+  auto score = [&](double truth_end, double out_end) {
+    VisionScorer sc(ScoreOptions{});
+    for (const auto& s : truth)
+      if (s.t() <= truth_end) sc.add_truth(s);
+    for (double t = tk + 2 * frame; t <= out_end; t += frame) {
+      Envelope env;
+      WorldState* o = env.mutable_world();
+      o->set_t(t);
+      o->mutable_kick()->set_t_start(tk);
+      o->mutable_kick()->set_chip(true);
+      sc.add_output(env);
+    }
+    return sc.finish();
+  };
+  const VisionScore full = score(1e9, tk + 1.0);
+  EXPECT_EQ(full.chips_counted, 1u);
+  EXPECT_EQ(full.chips_correct, 1u);
+  EXPECT_EQ(full.chips_unreadable, 0u);
+  // Truth and outputs end 5 frames after the kick (before the 8-frame read).
+  const VisionScore cut = score(tk + 5 * frame, tk + 5 * frame);
+  EXPECT_EQ(cut.chips_counted, 0u);
+  EXPECT_EQ(cut.chips_correct, 0u);
+  EXPECT_EQ(cut.chips_unreadable, 1u);
+  EXPECT_TRUE(cut.kicks[0].detected);
+}
