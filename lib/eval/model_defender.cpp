@@ -7,6 +7,7 @@
 
 #include "core/rng.hpp"
 #include "model/intercept.hpp"
+#include "plan/race.hpp"
 
 namespace sslkit::eval {
 
@@ -141,7 +142,9 @@ void defend(DefenderState* st, const sim::World& w, const sim::RefereeModel& ref
 
     // Who chases.
     std::vector<std::size_t> chasers;
-    if (reacting && m.defense.reaction.chase != "hold") {
+    // The chase names mean what the planner's race assumes (plan::ChaseRule: one mapping).
+    const int n_chase = plan::ChaseRule::chasers_of(m.defense.reaction.chase);
+    if (reacting && n_chase > 0) {
       std::vector<std::size_t> order;
       for (std::size_t i = 0; i < mine.size(); ++i)
         if (mine[i]->id != st->goalie_id) order.push_back(i);
@@ -150,8 +153,7 @@ void defend(DefenderState* st, const sim::World& w, const sim::RefereeModel& ref
         return t_now + (mine[i]->pos - ball_f).norm() / std::max(0.1, m.defense.reaction.vel);
       };
       std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return when(a) < when(b); });
-      std::size_t n = m.defense.reaction.chase == "ball" ? 2 : 1;
-      for (std::size_t i = 0; i < order.size() && i < n; ++i) chasers.push_back(order[i]);
+      for (std::size_t i = 0; i < order.size() && i < static_cast<std::size_t>(n_chase); ++i) chasers.push_back(order[i]);
     }
 
     for (std::size_t i = 0; i < mine.size(); ++i) {
