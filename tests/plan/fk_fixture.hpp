@@ -1,6 +1,8 @@
 #pragma once
 // Shared scenarios for the free-kick tests (attacking frame: we attack +x).
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "geom/rules.hpp"
 #include "plan/freekick_planner.hpp"
@@ -43,6 +45,22 @@ inline sslkit::plan::FkState corner_state(const sslkit::Field& f) {
   s.place_kicker = 1;
   s.aim = sslkit::angle_of(sslkit::Vec2(hl - 1.5, 0) - s.ball);
   return s;
+}
+
+// The best race success among the first actions of every routine context that `pick` accepts
+// (dom.prepare(s, ...) already called).
+template <class Pick>
+double best_first_action(const sslkit::plan::FreeKickDomain& dom, const sslkit::plan::FkState& s, Pick pick) {
+  using namespace sslkit::plan;
+  double best = 0;
+  std::vector<Action> kids;
+  for (std::size_t c = 0; c < dom.contexts().size(); ++c) {
+    kids.clear();
+    dom.children({kRoutine, FreeKickDomain::pack(kRoutine, static_cast<int>(c), 0)}, s, kids);
+    for (const Action& a : kids)
+      if (pick(a)) best = std::max(best, dom.race_of(a, s).p_success);
+  }
+  return best;
 }
 
 // Both teams' required TeamInfo fields (the message does not parse without them).

@@ -534,15 +534,7 @@ TEST(PlanFreeKick, OneTouchValueCountsTheExecutionShare) {
     rp.redirect_execution = ex;
     FreeKickDomain dom(e.book, e.opp, e.rules, SearchOptions{}, rp);
     dom.prepare(s, 0);
-    double best = 0;
-    std::vector<Action> kids;
-    for (std::size_t c = 0; c < dom.contexts().size(); ++c) {
-      kids.clear();
-      dom.children({kRoutine, FreeKickDomain::pack(kRoutine, static_cast<int>(c), 0)}, s, kids);
-      for (const Action& a : kids)
-        if (FreeKickDomain::is_redirect(a) && dom.active(a, s)) best = std::max(best, dom.race_of(a, s).p_success);
-    }
-    return best;
+    return fk_test::best_first_action(dom, s, [&](const Action& a) { return FreeKickDomain::is_redirect(a) && dom.active(a, s); });
   };
   double full = best_redirect(1.0), share = best_redirect(0.4);
   ASSERT_GT(full, 0.01);

@@ -155,15 +155,7 @@ TEST(PlanOpponent, TheOpponentsRaceRuleReachesTheDomain) {
   auto best_shot = [&](const OpponentConfig& opp, RaceParams rp) {
     FreeKickDomain dom(book, opp, rules, SearchOptions{}, rp);
     dom.prepare(s, 0);
-    double best = 0;
-    std::vector<Action> kids;
-    for (std::size_t c = 0; c < dom.contexts().size(); ++c) {
-      kids.clear();
-      dom.children({kRoutine, FreeKickDomain::pack(kRoutine, static_cast<int>(c), 0)}, s, kids);
-      for (const Action& a : kids)
-        if (FreeKickDomain::owner_of(a.param) == kShoot) best = std::max(best, dom.race_of(a, s).p_success);
-    }
-    return best;
+    return fk_test::best_first_action(dom, s, [](const Action& a) { return FreeKickDomain::owner_of(a.param) == kShoot; });
   };
   const OpponentConfig plain;
   const OpponentConfig hold = OpponentConfig::from_json(nlohmann::json{{"race", {{"chase", "hold"}}}}, "t");
