@@ -215,10 +215,11 @@ double FreeKickDomain::hold_clear(const FkState& s, double hold) const {
   }
   std::sort(by_time.begin(), by_time.begin() + m);
   const ChaseRule& rule = race_.chase;
+  const int n_chase = rule.count(m);
   double clear = 1.0;
   for (int i = 0; i < m; ++i) {
     const auto [t, j] = by_time[static_cast<std::size_t>(i)];
-    if (rule.chasers >= 0 && i >= rule.chasers &&
+    if (i >= n_chase &&
         (s.ball - s.theirs[static_cast<std::size_t>(j)].pos).norm() > rule.hold_radius + opt_.tackle_reach)
       continue;  // holds its slot, out of reach
     clear *= 1.0 - 1.0 / (1.0 + std::exp(-(hold - t) / race_.slack_scale));
@@ -236,7 +237,7 @@ void FreeKickDomain::react(FkState& s, const Vec2& to, double dt, double delay) 
   for (int j = 0; j < s.n_theirs; ++j)
     if (j != s.goalie_theirs) near[static_cast<std::size_t>(m++)] = {(s.theirs[static_cast<std::size_t>(j)].pos - to).squaredNorm(), j};
   std::sort(near.begin(), near.begin() + m);
-  const int n_chase = race_.chase.chasers < 0 ? m : std::min(m, race_.chase.chasers);
+  const int n_chase = race_.chase.count(m);
   for (int k = 0; k < n_chase; ++k) {
     Robot& o = s.theirs[static_cast<std::size_t>(near[static_cast<std::size_t>(k)].second)];
     Vec2 d = to - o.pos;

@@ -136,7 +136,7 @@ double opponents_race(const FkState& s, const std::array<Sample, 32>& smp, int m
     return sa > sb || (sa == sb && a < b);
   });
   std::array<bool, kMaxRobots> chases{};
-  const int n_chase = p.chase.chasers < 0 ? n_elig : std::min(n_elig, p.chase.chasers);
+  const int n_chase = p.chase.count(n_elig);
   for (int i = 0; i < n_chase; ++i) chases[static_cast<std::size_t>(ord[static_cast<std::size_t>(i)])] = true;
   // The goalie covers the goal on shots; with chasers < 0 (everyone) it races for passes too.
   if ((shot || p.chase.chasers < 0) && goalie >= 0 && goalie < n) chases[static_cast<std::size_t>(goalie)] = true;

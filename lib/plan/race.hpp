@@ -7,6 +7,7 @@
 // goalie covers the goal on shots; the others hold their slots and take the ball only near
 // where they stand (or where their hull is on the path), as real and modelled defences do.
 // One call is one planner "roll-out". Attacking frame: the opponent goal is at +x.
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -30,6 +31,8 @@ struct ChaseRule {
   double hold_radius = 0.5;
   // Chasers of a chase name above, -1 for an unknown name.
   static int chasers_of(const std::string& chase);
+  // How many of `eligible` opponents chase (all of them when chasers < 0).
+  int count(int eligible) const { return chasers < 0 ? eligible : std::min(eligible, chasers); }
 };
 
 struct RaceParams {
