@@ -1,6 +1,11 @@
 #include "eval/kick_sim.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -66,6 +71,63 @@ void trace_step(const sim::World& w, double max_ball_speed, KickTrace& tr) {
 sim::Controller primitive_attacker() { return sim::make_attacker(); }
 
 namespace {
+std::mutex g_trace_mu;
+std::FILE* trace_file() {
+  static std::FILE* f = [] {
+    const char* p = std::getenv("SSLKIT_KICK_TRACE");
+    return p && *p ? std::fopen(p, "a") : nullptr;
+  }();
+  return f;
+}
+
+double r4(double v) { return std::round(v * 1e4) / 1e4; }
+
+// Every robot: [team (0 blue, 1 yellow), id, x, y, vx, vy, orientation].
+nlohmann::json robots_json(const sim::World& w) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& r : w.robots())
+    if (r.present)
+      a.push_back({r.team == sim::TeamColor::kBlue ? 0 : 1, r.id, r4(r.pos.x()), r4(r.pos.y()), r4(r.vel.x()),
+                   r4(r.vel.y()), r4(r.orientation)});
+  return a;
+}
+
+// The ball events of one step (kicks, touches, captures, releases, goal, out).
+void trace_events(const sim::World& w, const sim::RefereeModel& ref, nlohmann::json& ev) {
+  for (const auto& e : w.events()) {
+    using sim::EventType;
+    if (e.type == EventType::kRobotCollision || e.type == EventType::kWallBounce) continue;
+    // A resting contact fires a touch every step: only the first of a run by the same robot.
+    if (e.type == EventType::kTouch && !ev.empty() && ev.back()["e"] == "touch" &&
+        ev.back()["team"] == (e.team == sim::TeamColor::kBlue ? 0 : 1) &&
+        ev.back()["id"] == (e.robot >= 0 ? static_cast<int>(e.robot_id) : -1))
+      continue;
+    nlohmann::json j{{"e", sim::event_name(e.type)},
+                     {"t", r4(e.t)},
+                     {"team", e.team == sim::TeamColor::kBlue ? 0 : 1},
+                     {"id", e.robot >= 0 ? static_cast<int>(e.robot_id) : -1},
+                     {"p", {r4(e.pos.x()), r4(e.pos.y()), r4(e.pos.z())}},
+                     {"v", {r4(e.vel.x()), r4(e.vel.y()), r4(e.vel.z())}}};
+    if (e.type == EventType::kKick) j["chip"] = e.chip;
+    if (e.type == EventType::kKick || e.type == EventType::kCapture) j["robots"] = robots_json(w);
+    if (ref.ball_in_play()) j["play"] = r4(ref.in_play_time());
+    ev.push_back(std::move(j));
+  }
+}
+}  // namespace
+
+bool kick_trace_enabled() { return trace_file() != nullptr; }
+
+void kick_trace_write(const std::string& line) {
+  std::FILE* f = trace_file();
+  if (!f) return;
+  std::lock_guard<std::mutex> lk(g_trace_mu);
+  std::fputs(line.c_str(), f);
+  std::fputc('\n', f);
+  std::fflush(f);
+}
+
+namespace {
 
 class PhysicsKick : public KickSimulator {
  public:
@@ -119,12 +181,24 @@ class PhysicsKick : public KickSimulator {
     }
     KickTrace trace;
     const double cap = cfg_.rules.max_ball_speed;
-    run.on_step = [&](const sim::World& w, const sim::RefereeModel&) {
+    const bool diag = kick_trace_enabled();
+    nlohmann::json events = nlohmann::json::array();
+    run.on_step = [&](const sim::World& w, const sim::RefereeModel& ref) {
       if (observe) observe(w);
       trace_step(w, cap, trace);
+      if (diag) trace_events(w, ref, events);
     };
     sim::EpisodeResult res = run.run();
-    return classify(res.outcome, trace);
+    KickResult out = classify(res.outcome, trace);
+    if (diag)
+      kick_trace_write(nlohmann::json{{"kind", "kick"},
+                                      {"o", k.opponent->name},
+                                      {"pol", k.policy->name()},
+                                      {"i", k.index},
+                                      {"outcome", std::string(outcome_name(out.outcome))},
+                                      {"ev", std::move(events)}}
+                           .dump());
+    return out;
   }
 
  private:

@@ -1,11 +1,13 @@
 #include "eval/planner_attacker.hpp"
 
+#include <cmath>
 #include <map>
 
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "eval/kick_sim.hpp"
 #include "plan/opponent.hpp"
 #include "ssl_gc_referee_message.pb.h"
 #include "sslkit.pb.h"
@@ -16,6 +18,18 @@ namespace {
 constexpr double kChipElevation = 0.7853981633974483;  // [rad] 45 deg, the kicker's chip angle
 // [nodes] refinement budget per fused frame in the full chain (fast mode: 250).
 constexpr std::uint64_t kFullChainRefineNodes = 150;
+
+// The planner's decisions into the diagnostic kick trace (kick_sim.hpp: SSLKIT_KICK_TRACE).
+void trace_plan(const KickSetup& k, const Plan& p, double t) {
+  nlohmann::json j{{"kind", "plan"}, {"o", k.opponent->name}, {"pol", k.policy->name()}, {"i", k.index},
+                   {"t", std::round(t * 1e4) / 1e4}, {"ph", p.phase()}, {"r", p.routine()},
+                   {"v", p.expected_value()}};
+  j["b"] = std::vector<std::string>(p.branch().begin(), p.branch().end());
+  nlohmann::json oc = nlohmann::json::object();
+  for (const auto& o : p.outcomes()) oc[o.name()] = o.probability();
+  j["oc"] = std::move(oc);
+  kick_trace_write(j.dump());
+}
 
 struct PlannerRun {
   std::unique_ptr<plan::Controller> ctl;
@@ -87,12 +101,17 @@ AttackerFactory make_planner_attackers(const BatchConfig& cfg, const std::string
     if (k.policy->kind == Policy::Kind::kPrimitive) return primitive_attacker();
     auto run = std::make_shared<PlannerRun>();
     run->ctl = planners(k);
-    return [run, planners](const sim::World& w, const sim::RefereeModel& ref, sim::TeamColor, sim::TeamCommands& out) {
+    const bool diag = kick_trace_enabled();
+    const KickSetup ks = k;
+    return [run, planners, diag, ks](const sim::World& w, const sim::RefereeModel& ref, sim::TeamColor,
+                                     sim::TeamCommands& out) {
       WorldState ws;
       w.to_truth(&ws, run->frame++);
       Referee msg;
       ref.fill(w.time(), &msg);
       auto o = run->ctl->step(ws, &msg, w.time());
+      if (diag)
+        for (const auto& pl : o.plans) trace_plan(ks, pl, w.time());
       for (const auto& c : o.commands.commands()) {
         sim::SimCommand sc = sim::SimCommand::local({c.vel_forward(), c.vel_left()}, c.vel_angular());
         if (c.kick() != KICK_NONE) {

@@ -443,7 +443,14 @@ Controller::Output Controller::step(const WorldState& world, const Referee* ref,
       return out;
     }
     double ball_speed = v.ball_vel3.head<2>().norm();
-    for (int j = 0; j < v.s.n_theirs; ++j)
+    // A ball on one of our dribblers is ours even with an opponent next to it: a defender
+    // cannot take a held ball off the dribbler (lib/sim; the referee ends the play if it
+    // does win it). Giving up here switched the holder's dribbler off while it turned to
+    // shoot: 277 of 434 receptions on seed 1 (s6-tackle note) ended with our own release.
+    bool ours_held = false;
+    for (int i = 0; i < v.s.n_ours; ++i)
+      if (ball_on_dribbler(v.s.ours[static_cast<std::size_t>(i)], v.s.ball)) ours_held = true;
+    for (int j = 0; j < v.s.n_theirs && !ours_held; ++j)
       if ((v.s.theirs[static_cast<std::size_t>(j)].pos - v.s.ball).norm() < 0.15 && ball_speed < 1.0) {
         finish(v, "intercepted", out);
         return out;

@@ -246,6 +246,19 @@ void FreeKickDomain::react(FkState& s, const Vec2& to, double dt, double delay) 
     Vec2 stop = to - d / n * 0.2;  // at the ball, not through our receiver
     run_towards(o, stop, run, race_.opp);
   }
+  if (race_.holder_coast > 0) {
+    // The others keep running where they were running (to their slots), up to holder_coast.
+    std::array<bool, kMaxRobots> is_chaser{};
+    for (int k = 0; k < n_chase; ++k) is_chaser[static_cast<std::size_t>(near[static_cast<std::size_t>(k)].second)] = true;
+    const double tc = std::min(run, race_.holder_coast);
+    for (int j = 0; j < s.n_theirs; ++j) {
+      if (j == s.goalie_theirs || is_chaser[static_cast<std::size_t>(j)]) continue;
+      Robot& o = s.theirs[static_cast<std::size_t>(j)];
+      o.pos += o.vel * tc;
+      o.pos.x() = std::clamp(o.pos.x(), -f.half_length(), f.half_length());
+      o.pos.y() = std::clamp(o.pos.y(), -f.half_width(), f.half_width());
+    }
+  }
   if (s.goalie_theirs >= 0) {
     // Goalie: onto the bisector of the new shot, at its current distance from the goal.
     Robot& g = s.theirs[static_cast<std::size_t>(s.goalie_theirs)];
@@ -559,10 +572,11 @@ RaceResult FreeKickDomain::race_of(const Action& a, const FkState& s) const {
     k = kick_of(a, aimed);
   }
   double p_hold = 1.0;
-  if (s.in_play && s.holder >= 0 && opt_.tackle) {
-    // A received ball: the chasers keep running at it while the holder turns and fires.
+  if (s.in_play && s.holder >= 0) {
+    // A received ball: the chasers keep running at it while the holder turns and fires (the
+    // ones that get there stand at the ball: the shot race below finds them on the path).
     hold += opt_.hold_kick_time;
-    p_hold = hold_clear(s, hold);
+    if (opt_.tackle) p_hold = hold_clear(s, hold);
     react(aimed, s.ball, hold, 0.0);
   }
   ++rollouts_;

@@ -70,11 +70,14 @@ struct SearchOptions {
   // No waiting for the formation after this long [s after the command]: a runner blocked by
   // a defender never "arrives", and waiting for it only lets the defence settle.
   double formation_deadline = 3.0;
-  // A received ball is held while the holder turns to aim: opponents that reach it within that
-  // time take it (lib/sim: a defender's dribbler wins a ball it touches). Measured (s3-value
-  // note): without this the follow-up shot was predicted at 19 % and scored 6 %, 38 % of those
-  // kicks were lost during the turn.
-  bool tackle = true;
+  // A received ball is held while the holder turns to aim. tackle = true: opponents that reach
+  // it within that time take it. Off by default: a ball on the dribbler cannot be taken in
+  // lib/sim (a held ball has no contacts), and with the controller keeping its dribbler on
+  // (s6-tackle note, seed 1, 533 receptions) none was taken before our kick; what the chasers
+  // do is stand at the ball in the shot's path (react() during the turn, then the shot race).
+  // (The s3-value losses "during the turn" were the controller giving up with a defender next
+  // to the held ball and switching the dribbler off.)
+  bool tackle = false;
   double tackle_reach = 0.12;       // [m] opponent centre to ball distance that wins it
   double hold_kick_time = 0.1;      // [s] from aimed to the ball leaving (settling, firing)
 };

@@ -45,9 +45,10 @@ struct RaceParams {
   double shot_sigma = 0.035;     // [rad] kick direction noise (1 sigma) for shots
   double chip_elevation = 0.7853981633974483;  // [rad] 45 degrees
   double goalie_bonus = 0.1;     // [s] a keeper dives: counts as this much faster on the goal line
-  double chip_receive = 0.35;    // chance to trap a chip that reaches the receiver still hopping
-                                 // (the dribbler catches only a ball on the ground; in lib/sim
-                                 // most chipped passes bounce off or over the receiver)
+  // Chance to trap a chip that reaches the receiver (times chip_hop_receive if it still hops
+  // there). Measured in lib/sim (s6-tackle note, seeds 1-2, fast): at 0.35 lobs were predicted
+  // received 0.10-0.13 and reached our team first 0.32-0.38; at 1.0 predicted 0.64, actual 0.55.
+  double chip_receive = 0.85;
   // Share of planned one-touch shots (redirects) that leave as planned: the receiver must stand
   // on the path aimed in time. Fitted on simulated batches held out from the evaluation seed
   // (lib/sim, seed 1, fast mode, built-in defences pooled, with cut_margin 0.15; s4-value note):
@@ -65,6 +66,13 @@ struct RaceParams {
   double receive_margin = 0.15;
   double chip_hop_receive = 0.2;  // chance to control a chip that still hops at the receiver
   ChaseRule chase;                // who runs for the ball (per opponent: OpponentConfig::race)
+  // [s] In the planner's opponent moves (FreeKickDomain::react) the opponents that do not
+  // chase keep running with their current velocity for up to this long: after a reception
+  // they are still on their way to the slots of the new ball position (a wall or a blocker onto
+  // the ball-goal line, zones shifting with the ball). 0: they stand where they are.
+  // Training seed 2 (fast, 60 kicks x 5 built-in models, planner, s6-tackle note): 0 -> 0.5 s
+  // 41 -> 48 goals of 300, the follow-up p(goal) predicted at 2.25-3 m 23 -> 15 % (scored 8-12 %).
+  double holder_coast = 0.5;
 };
 
 struct Kick {

@@ -233,3 +233,61 @@ TEST(PlanController, NeverPlansADribbleItCannotExecute) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PlanController, AnOpponentNextToOurHeldBallDoesNotEndThePlay) {
+  // A ball on our receiver's dribbler cannot be taken off it (lib/sim); the controller used to
+  // declare "intercepted" as soon as an opponent came within 0.15 m of the ball and switched
+  // every dribbler off, so the receiver dropped the ball it was turning with (s6-tackle note).
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(fk_test::routines_path(), rules);
+  Controller ctl(book, OpponentConfig{}, options(rules));
+  Sim sim(rules.field, false);
+  sim.command(Referee::STOP, Referee::DIRECT_FREE_BLUE);
+  const double dt = 1.0 / 60;
+  for (int f = 0; f < 30; ++f) sim.apply(ctl.step(sim.world, &sim.ref, sim.t).commands, dt);
+  sim.command(Referee::DIRECT_FREE_BLUE);
+  sim.apply(ctl.step(sim.world, &sim.ref, sim.t).commands, dt);
+  ASSERT_STREQ(ctl.phase(), "execute");
+  // The teammate farthest from the ball (not the place kicker) now holds the ball on its
+  // dribbler, an opponent stands against the ball from the other side.
+  auto* ball = sim.world.mutable_balls(0);
+  const Vec2 b0(ball->pos().x(), ball->pos().y());
+  int hi = -1;
+  double far = -1;
+  for (int i = 0; i < sim.world.robots_size(); ++i) {
+    const auto& r = sim.world.robots(i);
+    if (r.id().team() != BLUE) continue;
+    double d = (Vec2(r.pos().x(), r.pos().y()) - b0).norm();
+    if (d > far) far = d, hi = i;
+  }
+  ASSERT_GE(hi, 0);
+  auto* h = sim.world.mutable_robots(hi);
+  const Vec2 hp(h->pos().x(), h->pos().y());
+  const Vec2 front = unit(h->orientation());
+  const Vec2 bp = hp + front * 0.1;
+  ball->mutable_pos()->set_x(static_cast<float>(bp.x()));
+  ball->mutable_pos()->set_y(static_cast<float>(bp.y()));
+  int yi = -1;
+  for (int i = 0; i < sim.world.robots_size(); ++i)
+    if (sim.world.robots(i).id().team() == YELLOW) yi = i;
+  ASSERT_GE(yi, 0);
+  const Vec2 op = bp + front * 0.12;
+  sim.world.mutable_robots(yi)->mutable_pos()->set_x(static_cast<float>(op.x()));
+  sim.world.mutable_robots(yi)->mutable_pos()->set_y(static_cast<float>(op.y()));
+  const std::uint32_t holder_id = h->id().id();
+  int dribbling = 0;
+  for (int f = 0; f < 10; ++f) {
+    auto out = ctl.step(sim.world, &sim.ref, sim.t);
+    EXPECT_STREQ(ctl.phase(), "play") << "frame " << f << ": " << ctl.result();
+    for (const auto& c : out.commands.commands())
+      if (c.id() == holder_id && c.dribbler() > 0) ++dribbling;
+    // The ball stays on the dribbler (the holder does not move in this test world).
+    sim.t += dt;
+    sim.world.set_t(sim.t);
+  }
+  EXPECT_EQ(dribbling, 10) << "the holder keeps its dribbler on";
+}
+
+}  // namespace

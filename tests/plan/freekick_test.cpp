@@ -513,7 +513,9 @@ TEST(PlanFreeKick, OnlyChasersAndNearHoldersTackleAHeldBall) {
     RaceParams rp;
     rp.chase.chasers = chasers;
     rp.chase.hold_radius = 0.2;
-    FreeKickDomain dom(book, opp, rules, SearchOptions{}, rp);
+    SearchOptions so;
+    so.tackle = true;  // the tackle model (off by default: lib/sim never takes a held ball)
+    FreeKickDomain dom(book, opp, rules, so, rp);
     FkState s = held_ball(f, 0.35);
     s.n_theirs = 3;
     s.theirs[2] = fk_test::bot(s.ball.x() + 0.1, s.ball.y() - second_dist, 2);
@@ -523,6 +525,68 @@ TEST(PlanFreeKick, OnlyChasersAndNearHoldersTackleAHeldBall) {
   };
   EXPECT_GT(shot(1, 0.6), shot(-1, 0.6) + 0.02);
   EXPECT_LT(shot(1, 0.28), shot(1, 0.6) - 0.02);
+}
+
+TEST(PlanFreeKick, AHeldBallIsNotTackledButAChaserOnTheShotPathBlocksIt) {
+  // Default model (s6-tackle note): a ball on the dribbler is not taken while the holder turns
+  // (lib/sim: 0 of 546 receptions), but a chaser that reaches the ball during the turn stands
+  // at it, and one that stands between the ball and the goal blocks the shot.
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  OpponentConfig opp;
+  const Field& f = rules.field;
+  EXPECT_FALSE(SearchOptions{}.tackle);
+  auto shot = [&](bool tackle, Vec2 chaser) {
+    SearchOptions so;
+    so.tackle = tackle;
+    FreeKickDomain dom(book, opp, rules, so);
+    FkState s = held_ball(f, 2.5);
+    s.theirs[1] = fk_test::bot(chaser.x(), chaser.y(), 1);
+    dom.prepare(s, 0);
+    Action shoot{kShoot, FreeKickDomain::pack(kShoot, 0, 0 * 4 + 0)};  // away from the goalie, 6.5 m/s
+    return dom.race_of(shoot, s);
+  };
+  const Vec2 b = held_ball(f, 2.5).ball;
+  const Vec2 to_goal = (Vec2(f.half_length(), (1.0 / 6 - 0.5) * (f.goal_width - 4 * f.ball_radius)) - b).normalized();
+  const Vec2 side(-to_goal.y(), to_goal.x());
+  // 0.35 m to the side of the ball, behind it: it gets to the ball, but not onto the path.
+  RaceResult beside = shot(false, b + side * 0.35 - to_goal * 0.2), beside_tackle = shot(true, b + side * 0.35 - to_goal * 0.2);
+  RaceResult away = shot(false, b - to_goal * 2.5);
+  EXPECT_GT(beside.p_success, beside_tackle.p_success + 0.05) << "no tackle term by default";
+  // 0.35 m in front of the ball (between it and the goal): it stands on the path.
+  RaceResult in_front = shot(false, b + to_goal * 0.35);
+  EXPECT_LT(in_front.p_success, 0.5 * away.p_success);
+  EXPECT_NEAR(in_front.p_success + in_front.p_intercepted + in_front.p_out + in_front.p_loose, 1.0, 1e-6);
+}
+
+TEST(PlanRace, OpponentsOnTheirWayToASlotKeepRunningWhileTheHolderTurns) {
+  // RaceParams::holder_coast: a non-chasing opponent 0.8 m off the follow-up shot's path,
+  // running towards it at 1.6 m/s, is on the path by the time the holder has turned and fires;
+  // standing still (holder_coast 0) it is outside its hold radius and cannot cut the shot.
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  OpponentConfig opp;
+  const Field& f = rules.field;
+  auto shot = [&](double coast) {
+    RaceParams rp;
+    rp.chase.chasers = 1;  // the chaser behind the ball; the runner holds
+    rp.holder_coast = coast;
+    FreeKickDomain dom(book, opp, rules, SearchOptions{}, rp);
+    FkState s = held_ball(f, 0.35);
+    Action shoot{kShoot, FreeKickDomain::pack(kShoot, 0, 0 * 4 + 0)};  // away from the goalie, 6.5 m/s
+    const Vec2 aim(f.half_length(), (1.0 / 6 - 0.5) * (f.goal_width - 4 * f.ball_radius));  // aim point 0 of 3
+    const Vec2 dir = (aim - s.ball).normalized();
+    const Vec2 nrm(-dir.y(), dir.x());
+    const Vec2 mid = s.ball + dir * (0.6 * (aim - s.ball).norm());
+    s.n_theirs = 3;
+    s.theirs[2] = fk_test::bot(mid.x() + nrm.x() * 0.8, mid.y() + nrm.y() * 0.8, 2);
+    s.theirs[2].vel = -nrm * 1.6;
+    dom.prepare(s, 0);
+    return dom.race_of(shoot, s).p_success;
+  };
+  const double still = shot(0.0), running = shot(0.5);
+  EXPECT_GT(still, 0.05);
+  EXPECT_LT(running, still - 0.05);
 }
 
 TEST(PlanFreeKick, OneTouchValueCountsTheExecutionShare) {
