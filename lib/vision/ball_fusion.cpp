@@ -42,6 +42,31 @@ Vec2 BallFusion::decel_for(std::uint64_t uid, const Vec2& vel, double dt) const 
   return -vel / s * std::min(a, amax);
 }
 
+double BallFusion::max_dv_for(std::uint32_t cam, std::uint64_t puid, const BallHypothesis& h, double dt,
+                              const std::vector<FusedRobot>& robots) const {
+  // Only the primary ball is bounded: other hypotheses (ghosts among them) may follow anything.
+  if (h.uid != puid || !has_primary_) return kInf;
+  // A kick still being classified may be a chip in flight, and a chip's hops are
+  // seen through the camera's projection: no bound from ground motion.
+  if (kick_ && (kick_->info.chip || !kick_->chip_final)) return kInf;
+  const Vec2 v = h.vel();
+  const Vec2 then = h.pos_at(h.t), now = h.pos_at(h.t + dt);
+  // A robot that can have touched the ball within dt (at either end of the step).
+  bool reach = false;
+  for (const auto& r : robots) {
+    const double lim = p_.robot_radius + p_.ball_radius + p_.contact_margin + (r.state.vel.norm() + v.norm()) * dt;
+    const Vec2 r_then = r.state.pos - r.state.vel * dt;
+    reach = reach || (r.state.pos - now).norm() < lim || (r_then - then).norm() < lim;
+  }
+  if (!reach) return 2 * v.norm() + p_.free_dv_margin;  // a wall or goal bounce at most reverses it
+  if (!cams_.has(cam)) return kInf;
+  const Vec3& c = cams_.pos(cam);
+  const double height = c.z() - p_.chip.rest_height;
+  if (height <= 0.1) return kInf;
+  const double d = (then - c.head<2>()).norm() / height;
+  return v.norm() + p_.max_launch_speed * std::sqrt(1 + d * d);
+}
+
 std::optional<Vec2> BallFusion::expected(double t, std::uint32_t cam) const {
   if (!has_primary_) return std::nullopt;
   if (kick_ && kick_->info.chip) {
@@ -157,7 +182,13 @@ void BallFusion::refit_kick() {
   if (!k.chip_final && n >= p_.chip_test.min_samples && cams_.count() > 0) {
     const Vec2 p0 = k.flat.ok ? k.flat.p0 : info.event.pos;
     const Vec2 v0 = k.flat.ok ? k.flat.v0 : info.event.vel;
-    const ChipTest ct = test_chip(k.samples, k.t0, p0, v0, k.prior, p_.tracker.sigma_pos, cams_, model_, p_.chip,
+    // A chip's kick time is its own fit's: the flat fit's (k.t0) drifts late on a
+    // chip, the wrong model, and would drag the chip fit's search window off the
+    // kick until the parabola no longer fits (a long chip dropped mid-flight).
+    const double t_guess = info.chip && k.chip.ok ? std::clamp(k.chip.t0, info.event.t_kick - p_.kick_time_adjust,
+                                                               info.event.t_kick + p_.kick_time_adjust)
+                                                  : k.t0;
+    const ChipTest ct = test_chip(k.samples, t_guess, p0, v0, k.prior, p_.tracker.sigma_pos, cams_, model_, p_.chip,
                                   p_.flat, p_.chip_test, info.chip);
     if (ct.chip) {
       k.chip = ct.chip_fit;
@@ -249,9 +280,11 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
   while (trackers_[ci].get() != &tr) ++ci;
   tr.expire(t);
   assoc_.clear();
-  tr.process(t, f.balls, &next_uid_,
-             [this](std::uint64_t uid, const Vec2& vel, double dt) { return decel_for(uid, vel, dt); }, &assoc_);
   std::uint64_t& puid = primary_uid_[ci].second;
+  const std::uint64_t puid_before = puid;
+  tr.process(
+      t, f.balls, &next_uid_, [this](std::uint64_t uid, const Vec2& vel, double dt) { return decel_for(uid, vel, dt); },
+      [&](const BallHypothesis& h, double dt) { return max_dv_for(f.camera, puid_before, h, dt, robots); }, &assoc_);
   if (puid && !tr.find(puid)) puid = 0;
 
   // Lost: unseen too long and not hidden at a robot.

@@ -52,6 +52,13 @@ struct BallFusionParams {
                                    // twice in a row: the trackers carry the ball instead of the model [m]
   double kick_max_age = 4.0;       // a kick is followed at most this long [s]
   double kick_time_adjust = 0.02;  // the fit may move the detector's kick time by this much [s]
+  // How far a detection may be from the primary hypothesis' prediction (ghosts,
+  // blobs at a dribbler in a frame that missed the ball must not bend it):
+  double max_launch_speed = 6.5;   // fastest ball a robot can give (rules cap, 3-D; a robot at full speed
+                                   // pushing the ball stays below it); seen by a camera at horizontal distance d
+                                   // and height h a chip's ground projection moves up to sqrt(1 + (d/h)^2) faster [m/s]
+  double free_dv_margin = 1.5;     // velocity change of a ball no robot can reach beyond a wall bounce (2 x speed):
+                                   // velocity estimate error, spin, friction model [m/s]
   int max_balls = 4;               // balls published at most (primary first) [1]
   double duplicate_dist = 0.15;    // two hypotheses closer than this are one ball [m]
 };
@@ -131,6 +138,8 @@ class BallFusion {
   void refit_kick();
   void end_kick();
   Vec2 decel_for(std::uint64_t uid, const Vec2& vel, double dt) const;
+  double max_dv_for(std::uint32_t camera, std::uint64_t puid, const BallHypothesis& h, double dt,
+                    const std::vector<FusedRobot>& robots) const;
 
   const BallFusionParams& p_;
   const BallParams& model_;

@@ -9,6 +9,7 @@
 // Clutter: a detection with more than clutter_count others within clutter_radius
 // in the same frame (hands, feet, a shirt) is dropped, as ER-Force does.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -87,7 +88,17 @@ class CameraBallTracker {
   // acceleration [m/s^2] of a hypothesis' mean (model friction); out gets the claims.
   template <class Decel>
   void process(double t, const std::vector<BallDetection>& balls, std::uint64_t* next_uid, Decel&& decel,
-               std::vector<BallAssociation>* out);
+               std::vector<BallAssociation>* out) {
+    process(t, balls, next_uid, decel, [](const BallHypothesis&, double) { return std::numeric_limits<double>::infinity(); }, out);
+  }
+  // The same, and `max_dv(h, dt)` bounds the velocity change [m/s] the ball of
+  // hypothesis h can have had since its last update (dt ago): what a kick, a
+  // robot or a wall bounce could give it. A detection farther from the
+  // prediction than max_dv * dt (plus innovation_kick sigmas of noise) is not
+  // this ball (a ghost, a blob at a dribbler) and is left to other hypotheses.
+  template <class Decel, class MaxDv>
+  void process(double t, const std::vector<BallDetection>& balls, std::uint64_t* next_uid, Decel&& decel,
+               MaxDv&& max_dv, std::vector<BallAssociation>* out);
   void expire(double t);
   const std::vector<BallHypothesis>& hypotheses() const { return h_; }
   std::vector<BallHypothesis>& hypotheses() { return h_; }

@@ -6,9 +6,9 @@
 
 namespace sslkit::vision {
 
-template <class Decel>
+template <class Decel, class MaxDv>
 void CameraBallTracker::process(double t, const std::vector<BallDetection>& balls, std::uint64_t* next_uid,
-                                Decel&& decel, std::vector<BallAssociation>* out) {
+                                Decel&& decel, MaxDv&& max_dv, std::vector<BallAssociation>* out) {
   const BallTrackerParams& p = *p_;
   const int nd = static_cast<int>(balls.size());
   s_.detections += static_cast<std::uint64_t>(nd);
@@ -31,7 +31,13 @@ void CameraBallTracker::process(double t, const std::vector<BallDetection>& ball
     const double dt = std::max(0.0, t - h.t);
     const Vec2 acc = decel(h.uid, h.vel(), dt);
     const Vec2 pred = h.pos_at(t) + 0.5 * acc * dt * dt;
-    const double gate = std::clamp(p.gate_speed * dt, p.gate_min, p.gate_max);
+    // The ball can have moved off its prediction only as far as its possible
+    // velocity change allows (plus the noise of prediction and detection).
+    const double dv = max_dv(h, dt);
+    const double gate_dv = std::isfinite(dv) ? dv * dt + p.innovation_kick * std::sqrt(h.pos_var_at(t, p.sigma_acc) +
+                                                                               p.sigma_pos * p.sigma_pos)
+                                     : std::numeric_limits<double>::infinity();
+    const double gate = std::clamp(std::min(p.gate_speed * dt, gate_dv), p.gate_min, p.gate_max);
     // The state before the last jump, predicted the same way.
     Vec2 bpred = pred;
     double bgate = -1;
