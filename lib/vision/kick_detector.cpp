@@ -190,12 +190,26 @@ std::optional<KickEvent> KickDetector::observe_release(Camera& c, const Sample& 
 std::optional<KickEvent> KickDetector::observe_launch(Camera& c, const Sample& now,
                                                       const std::vector<FusedRobot>& robots) {
   if (c.n < 1 || now.t - last_kick_ < p_.min_interval) return std::nullopt;
-  const Sample& first = c.hist[c.n - 1];  // the first detection off the track
-  if (now.t - first.t > p_.max_gap) return std::nullopt;
+  // The contact just before the newest two detections first (the quickest answer),
+  // then further back (slow launches need more detections to leave the track).
+  const int k_max = std::clamp(p_.launch_max_after, 2, kMaxAfter);
+  for (int k = 2; k <= k_max && k - 1 <= c.n; ++k)
+    if (auto e = try_launch(c, now, robots, k)) return e;
+  return std::nullopt;
+}
+
+std::optional<KickEvent> KickDetector::try_launch(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots,
+                                                  int k) {
+  // The k detections since the contact: this camera's k - 1 newest, then `now`.
+  std::array<Sample, kMaxAfter> post{};
+  for (int i = 0; i < k - 1; ++i) post[i] = c.hist[c.n - (k - 1) + i];
+  post[k - 1] = now;
+  const Sample& first = post[0];  // the first detection off the track
+  if (now.t - post[k - 2].t > p_.max_gap) return std::nullopt;
   // The contact sample (the last one on the track) and the track: this camera's, or
   // if it saw too little, all cameras' (the newest detection before `first`).
   Vec2 p_in, v_in;
-  const Sample* rest = c.n >= 2 ? &c.hist[c.n - 2] : nullptr;
+  const Sample* rest = c.n >= k ? &c.hist[c.n - k] : nullptr;
   bool own = rest && pre_fit(c, *rest, &p_in, &v_in);
   if (!own) {
     rest = nullptr;
@@ -206,22 +220,53 @@ std::optional<KickEvent> KickDetector::observe_launch(Camera& c, const Sample& n
       }
     if (!rest || !pre_fit(all_.data(), all_n_, *rest, &p_in, &v_in)) return std::nullopt;
   }
-  if (first.t - rest->t > p_.max_gap || rest->t - last_kick_ <= p_.release_quiet) return std::nullopt;
+  // A longer gap (the robot hid the ball at the contact) only with a fitted line.
+  const double max_gap = k >= 3 ? std::max(p_.max_gap, p_.launch_max_hidden) : p_.max_gap;
+  if (first.t - rest->t > max_gap || rest->t - last_kick_ <= p_.release_quiet) return std::nullopt;
   // A track faster than any ball is no track (the ball was placed, or detections of
   // two balls mixed): nothing to leave.
   if (v_in.norm() > p_.max_speed) return std::nullopt;
+  // The new motion: the line through the detections since the contact (position at
+  // now.t, velocity); two detections define it, more must fit it.
+  Vec2 q_now = now.pos, v_out = (now.pos - first.pos) / (now.t - first.t);
+  if (k >= 3) {
+    double st = 0, stt = 0;
+    Vec2 sp = Vec2::Zero(), stp = Vec2::Zero();
+    for (int i = 0; i < k; ++i) {
+      const double x = post[i].t - now.t;
+      st += x, stt += x * x, sp += post[i].pos, stp += x * post[i].pos;
+    }
+    const double den = k * stt - st * st;
+    if (den < 1e-12) return std::nullopt;
+    v_out = (k * stp - st * sp) / den;
+    q_now = (sp - v_out * st) / k;
+    for (int i = 0; i < k; ++i)
+      if ((post[i].pos - (q_now + v_out * (post[i].t - now.t))).norm() > p_.launch_line_tol) return std::nullopt;
+  }
   auto off = [&](const Sample& q) { return Vec2(q.pos - (p_in + v_in * (q.t - rest->t))); };
-  const Vec2 o1 = off(first), o2 = off(now);
-  if (o2.norm() < p_.launch_dev || o1.norm() < (own ? p_.launch_dev_first : p_.launch_dev_handover)) return std::nullopt;
-  const Vec2 v_out = (now.pos - first.pos) / (now.t - first.t);
+  if (k >= 3) {
+    // The first of them must be nearer the new motion (the line through the later
+    // ones) than the old track; else the contact came after it (the k - 1 case), and
+    // fitting it into the new line would bend it and the back-tracked time.
+    const Sample& a = post[1];
+    const Vec2 va = (now.pos - a.pos) / (now.t - a.t);
+    const double d_line = (first.pos - (a.pos + va * (first.t - a.t))).norm();
+    if (off(first).norm() < d_line) return std::nullopt;
+  }
+  if (off(now).norm() < p_.launch_dev ||
+      off(post[k - 2]).norm() < (own ? p_.launch_dev_first : p_.launch_dev_handover))
+    return std::nullopt;
   const Vec2 dv = v_out - v_in;
   if (dv.norm() < p_.launch_min_gain || v_out.norm() > p_.max_speed) return std::nullopt;
-  // Both detections left the track the way the velocity changed.
-  const double a1 = std::abs(wrap_angle(angle_of(o1) - angle_of(dv)));
-  const double a2 = std::abs(wrap_angle(angle_of(o2) - angle_of(dv)));
-  if (a1 > p_.launch_agree || a2 > p_.launch_agree) return std::nullopt;
+  // The detections left the track the way the velocity changed: the last two, and any
+  // earlier one that is clearly off it (one just after the contact is barely off).
+  for (int i = 0; i < k; ++i) {
+    const Vec2 o = off(post[i]);
+    if (i < k - 2 && o.norm() < p_.launch_dev_first) continue;
+    if (std::abs(wrap_angle(angle_of(o) - angle_of(dv))) > p_.launch_agree) return std::nullopt;
+  }
   // Back-track: the time at which the new line is closest to the old track.
-  const Vec2 d_rest = now.pos + v_out * (rest->t - now.t) - p_in;
+  const Vec2 d_rest = q_now + v_out * (rest->t - now.t) - p_in;
   double tk = rest->t - d_rest.dot(dv) / dv.squaredNorm();
   tk = std::clamp(tk, rest->t - 0.5 * (first.t - rest->t), first.t);
   const Vec2 kick_pos = p_in + v_in * (tk - rest->t);

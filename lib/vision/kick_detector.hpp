@@ -100,6 +100,20 @@ struct KickDetectorParams {
   // too (not only at the last detection on the track): a robot driving up to the ball
   // hides it from the camera for several frames and touches it only at the end.
   bool launch_robot_at_kick = true;
+  // A slow launch (1-1.3 m/s: a hull grazing the ball) is only ~2.5 cm off the track
+  // at the second detection after the contact, below launch_dev. The cue therefore
+  // also tries contacts up to launch_max_after detections back: the detections since
+  // the contact must lie on one straight line (least-squares fit, each within
+  // launch_line_tol of it, which also rejects a single wild detection); its velocity
+  // is the new one, and the last two must be off the track as above.
+  int launch_max_after = 4;          // detections after the contact considered, at most [1]
+  double launch_line_tol = 0.012;    // each of them off the fitted post-contact line, at most [m]
+  // A robot hiding the ball at the contact (it drives into the ball from the camera's
+  // side) hides it for longer than max_gap: the camera's history restarts and the
+  // track comes from all cameras' detections before the gap. Then at least three
+  // detections after it must fit the line (the back-track across the gap needs a good
+  // velocity). The robot is looked for at the back-tracked kick time.
+  double launch_max_hidden = 0.25;   // longest gap between the track and the first detection after it [s]
   // A kick back-tracked to before the previous kick's detection, or detected within
   // min_interval of it, is that kick seen again (after a long back-track min_interval
   // from the kick time can end while the ball is still leaving its kicker).
@@ -141,6 +155,7 @@ class KickDetector {
     double t = 0;
     Vec2 pos = Vec2::Zero();
   };
+  static constexpr int kMaxAfter = 8;  // launch_max_after is clamped to this
   struct Candidate {
     bool active = false;
     TeamColor team = TeamColor::kYellow;
@@ -180,6 +195,8 @@ class KickDetector {
   bool pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v, double window = -1) const;
   std::optional<KickEvent> observe_release(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
   std::optional<KickEvent> observe_launch(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots);
+  // The launch cue for a contact just before the k-th newest detection (now = 1st).
+  std::optional<KickEvent> try_launch(Camera& c, const Sample& now, const std::vector<FusedRobot>& robots, int k);
 
   KickDetectorParams p_;
   std::vector<Camera> cams_;

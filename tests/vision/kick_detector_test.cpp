@@ -550,3 +550,120 @@ TEST(VisionKickDetector, NoKickWhenARobotPassesABallItHid) {
   EXPECT_LE(with, 2);     // measured 1 (a noisy fit extrapolated across a 93 ms gap)
   EXPECT_GE(without, 8);  // measured 14: the longer window is what stops them
 }
+
+// Slow launches (issue 5, session 6): a robot's hull grazes a resting ball, which
+// leaves at ~1 m/s while the robot drives on beside it (the ball stays within 1 cm
+// of the hull for 3 frames, so the pair and contact rules see no separation). At
+// the second detection after the contact the ball is only 1.5-2.5 cm off its track,
+// below launch_dev; from the third on it is further. The camera's detections and the
+// robot (from the simulator's truth) of two kicks missed at 1.5 mm: seed 16 at
+// 696.02 s (yellow 2, ball 1.01 m/s) and seed 19 at 795.86 s (blue 0, 1.06 m/s).
+// The launch cue with contacts up to launch_max_after detections back finds both,
+// back-tracked to the contact; looking back 2 detections only, neither.
+namespace {
+struct Recorded {
+  std::vector<std::pair<double, Vec2>> det;  // [s from the true contact], [m]
+  Vec2 r0, v0, acc;                           // robot at the contact, its velocity, acceleration
+  double heading;
+};
+std::vector<KickEvent> replay(const Recorded& rec, const KickDetectorParams& p) {
+  KickDetector det(p);
+  std::vector<KickEvent> out;
+  for (const auto& [dt, pos] : rec.det) {
+    FusedRobot r = kicker_at(rec.r0 + rec.v0 * dt + 0.5 * dt * dt * rec.acc, rec.heading, 10 + dt)[0];
+    r.state.vel = rec.v0 + dt * rec.acc;
+    if (auto ev = det.observe(5, 10 + dt, pos, {r})) out.push_back(*ev);
+  }
+  return out;
+}
+const Recorded kSeed16{{{-0.0734, {-0.6645, 0.9927}}, {-0.0602, {-0.6646, 0.9937}}, {-0.0466, {-0.6652, 0.9923}},
+                        {-0.0332, {-0.6666, 0.9893}}, {-0.0200, {-0.6637, 0.9920}}, {-0.0066, {-0.6673, 0.9915}},
+                        {+0.0067, {-0.6685, 0.9961}}, {+0.0202, {-0.6775, 1.0077}}, {+0.0335, {-0.6837, 1.0173}},
+                        {+0.0467, {-0.6881, 1.0285}}, {+0.0601, {-0.6988, 1.0423}}, {+0.0735, {-0.7046, 1.0522}},
+                        {+0.0869, {-0.7086, 1.0625}}},
+                       {-0.6285, 0.9048}, {0.74, 1.53}, {1.6, 2.5}, 2.11};
+const Recorded kSeed19{{{-0.0793, {1.5066, -3.9216}}, {-0.0660, {1.5068, -3.9226}}, {-0.0526, {1.5054, -3.9229}},
+                        {-0.0393, {1.5092, -3.9226}}, {+0.0005, {1.5036, -3.9251}}, {+0.0140, {1.4942, -3.9307}},
+                        {+0.0274, {1.4840, -3.9432}}, {+0.0406, {1.4725, -3.9467}}, {+0.0542, {1.4656, -3.9538}},
+                        {+0.0674, {1.4564, -3.9613}}, {+0.0808, {1.4449, -3.9666}}, {+0.0941, {1.4378, -3.9725}}},
+                       {1.597, -3.858}, {0.42, -1.87}, {-1.0, 6.0}, 2.68};
+}  // namespace
+
+TEST(VisionKickDetector, SlowLaunchesAreFoundOnceOffTheTrack) {
+  for (const Recorded* rec : {&kSeed16, &kSeed19}) {
+    const std::vector<KickEvent> with = replay(*rec, KickDetectorParams{});
+    ASSERT_EQ(with.size(), 1u);
+    EXPECT_NEAR(with[0].t_kick, 10.0, 0.02);
+    EXPECT_LE(with[0].t_detect - 10.0, 0.045);  // the 3rd or 4th detection after the contact
+  }
+  // Seed 16, looking back 2 detections only: the pair rules find it at 60 ms,
+  // back-tracked to 53 ms after the contact (the scorer's limit is 50 ms). (Seed 19's
+  // kick is found on time by this detector alone with the true robot states; the
+  // fused run missed it.)
+  KickDetectorParams two;
+  two.launch_max_after = 2;
+  for (const auto& e : replay(kSeed16, two)) EXPECT_GT(std::abs(e.t_kick - 10.0), 0.04);
+}
+
+// A robot drives into a rolling or resting ball from the camera's side and hides it
+// from 50 ms before the contact until 70-150 ms after it (seeds 16, 17, 19, 26: gaps
+// of 110-140 ms, longer than max_gap, so the camera's history restarts and no rule had
+// a track). The launch cue takes the track from the detections before the gap and,
+// with three detections after it on one line, back-tracks across it. 3 mm noise.
+namespace {
+struct HiddenLaunchResult {
+  int total = 0, on_time = 0, extra = 0;
+  double worst = 0;
+};
+HiddenLaunchResult hidden_launches(const KickDetectorParams& p) {
+  BallParams m;
+  const double dt = 1 / 75.0;
+  HiddenLaunchResult res;
+  for (int trial = 0; trial < 40; ++trial) {
+    Rng rng(6300 + trial);
+    KickDetector det(p);
+    const double u = 1.5 + 1.5 * trial / 39.0;                          // robot speed [m/s]
+    const double phi = (trial % 2 ? 1 : -1) * rng.uniform(0.0, 0.6);     // contact normal vs drive [rad]
+    const double drive = rng.uniform(-3, 3);
+    const Vec2 d = unit(drive), n = unit(drive + phi);
+    const Vec2 v_roll = (trial % 3 == 0 ? 0.0 : 0.7) * unit(drive + 1.2 * (trial % 2 ? 1 : -1));
+    const FlatBall before = FlatBall::kicked(Vec2(0.4, -0.3), v_roll, m);
+    const double t_hit = 1.0 + rng.uniform(0, dt);
+    const Vec2 b_hit = before.pos_at(t_hit - 0.5);
+    const Vec2 rc = b_hit - 0.1115 * n;  // robot centre at the contact
+    // The ball leaves along the normal at 1.4 x the robot's normal speed, plus what it had.
+    const FlatBall after = FlatBall::kicked(b_hit, 1.4 * u * d.dot(n) * n + before.vel_at(t_hit - 0.5), m);
+    const double hidden_after = rng.uniform(0.07, 0.15);
+    int kicks = 0;
+    bool on_time = false;
+    for (double t = 0.5; t < 1.5; t += dt) {
+      if (t > t_hit - 0.05 && t < t_hit + hidden_after) continue;
+      FusedRobot r = kicker_at(rc + u * (t - t_hit) * d + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)),
+                               drive + 2.0, t)[0];
+      r.state.vel = u * d + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
+      const Vec2 truth = t < t_hit ? before.pos_at(t - 0.5) : after.pos_at(t - t_hit);
+      if (auto ev = det.observe(0, t, truth + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r})) {
+        if (++kicks > 1) continue;
+        res.worst = std::max(res.worst, std::abs(ev->t_kick - t_hit));
+        on_time = std::abs(ev->t_kick - t_hit) < 0.025;
+      }
+    }
+    ++res.total;
+    res.on_time += on_time;
+    res.extra += std::max(0, kicks - 1);
+  }
+  return res;
+}
+}  // namespace
+
+TEST(VisionKickDetector, LaunchHiddenLongerThanMaxGapIsBacktracked) {
+  const HiddenLaunchResult with = hidden_launches(KickDetectorParams{});
+  KickDetectorParams short_gap;
+  short_gap.launch_max_hidden = short_gap.max_gap;
+  const HiddenLaunchResult without = hidden_launches(short_gap);
+  std::cout << "launches hidden > max_gap: " << with.on_time << "/" << with.total << " on time (worst kick time "
+            << with.worst << " s, " << with.extra << " twice); gap limited to max_gap: " << without.on_time << "\n";
+  EXPECT_GE(with.on_time, with.total - 4);
+  EXPECT_EQ(with.extra, 0);
+  EXPECT_LE(without.on_time, with.on_time - 15);
+}
