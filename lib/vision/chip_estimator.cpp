@@ -165,8 +165,9 @@ ChipTest test_chip(const std::vector<KickSample>& s, double t0, const Vec2& flat
   r.comparable = true;
   r.llr = (f.cost - c.cost) / (pr.sigma_meas * pr.sigma_meas);
   const double v_h = (c.v0.head<2>() - (pr.has_line ? pr.base_vel : Vec2::Zero())).norm();
+  const double max_elevation = tp.max_elevation + (was_chip ? tp.keep_elevation_margin : 0.0);
   const bool plausible = c.apex() >= tp.min_apex && c.v0.z() <= tp.max_vz &&
-                         c.v0.z() <= std::tan(tp.max_elevation) * v_h && c.rms <= tp.max_rms_sigmas * pr.sigma_meas;
+                         c.v0.z() <= std::tan(max_elevation) * v_h && c.rms <= tp.max_rms_sigmas * pr.sigma_meas;
   // Once called a chip, it stays one unless the evidence falls well below the threshold
   // (a chip decided at one frame and dropped at the next is worse than either).
   r.chip = plausible && r.llr > (was_chip ? tp.keep_fraction * tp.threshold : tp.threshold);

@@ -74,6 +74,10 @@ struct ChipTestParams {
   // does not): the line is wrong and not used [rad].
   double max_line_dev = 0.7;
   double keep_fraction = 0.5;   // a chip stays one while llr > this x threshold [1]
+  // ... and while its elevation is below max_elevation + this: seen by one camera,
+  // height and speed along its ray trade, and the fitted elevation of a steep chip
+  // wobbles across the limit from one detection to the next [rad].
+  double keep_elevation_margin = 0.15;
 };
 
 struct ChipTest {

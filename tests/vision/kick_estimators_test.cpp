@@ -279,3 +279,30 @@ TEST(VisionChipTest, KickerLineOnlyFromTheMouthAndDroppedWhenFarOff) {
   }
   EXPECT_EQ(called, 0);
 }
+
+// Hysteresis on the elevation limit too: a chip whose fitted elevation is a little
+// over max_elevation (one camera: height and speed along its ray trade, and the
+// fit wobbles across the limit from one detection to the next) is not called a
+// chip, but once called it is not dropped for it (seed 223 at 3 mm: chip, chip,
+// flat at the 8th frame, chip ...).
+TEST(VisionChipTest, ChipIsNotDroppedForAnElevationJustOverTheLimit) {
+  BallParams m;
+  CameraPositions cams;
+  const Vec3 cam(0, 0, 4.0);
+  cams.set(0, cam);
+  ChipTestParams tp;
+  Rng rng(33);
+  const Vec2 p0(-1.0, 1.2);
+  const double el = tp.max_elevation + 0.5 * tp.keep_elevation_margin, speed = 4.5;
+  const Vec3 v(speed * std::cos(el), 0, speed * std::sin(el));
+  const std::vector<KickSample> chip = one_camera_kick(BallTrajectory(ChipBall(p0, v, m)), cam, 0.0005, rng, 12);
+  const KickPrior line = line_of(p0, 0.0, v.head<2>().norm());
+  const ChipTest first = test_chip(chip, 30, p0, v.head<2>(), line, 0.0015, cams, m, {}, {}, tp, false);
+  const ChipTest kept = test_chip(chip, 30, p0, v.head<2>(), line, 0.0015, cams, m, {}, {}, tp, true);
+  ASSERT_TRUE(first.comparable);
+  EXPECT_GT(first.llr, tp.threshold);
+  EXPECT_FALSE(first.chip);  // too steep to be called a chip
+  EXPECT_TRUE(kept.chip);    // but a chip already is kept
+  tp.keep_elevation_margin = 0;
+  EXPECT_FALSE(test_chip(chip, 30, p0, v.head<2>(), line, 0.0015, cams, m, {}, {}, tp, true).chip);
+}
