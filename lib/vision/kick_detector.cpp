@@ -14,7 +14,7 @@ KickDetector::Camera& KickDetector::camera(std::uint32_t id) {
 }
 
 void KickDetector::reset() {
-  for (auto& c : cams_) c.n = 0, c.cand.active = false, c.contact.active = false;
+  for (auto& c : cams_) c.n = 0, c.cand.active = false, c.contact.active = false, c.after_gap = false;
   all_n_ = 0;
 }
 
@@ -276,14 +276,16 @@ std::optional<KickEvent> KickDetector::try_launch(Camera& c, const Sample& now, 
   // the ball from every camera while it drove up to it (a gap of several frames),
   // it touched the ball only at the kick, well after rest->t.
   const FusedRobot* who = nullptr;
-  double bd = p_.contact_dist;
+  double bd = 1e9;
   Vec2 normal = Vec2::Zero();
   for (const auto& r : robots) {
     const Vec2 q_rest = r.state.pos + r.state.vel * (rest->t - r.state.t);
     const Vec2 q_kick = r.state.pos + r.state.vel * (tk - r.state.t);
-    const double d_r = (q_rest - p_in).norm();
-    const double d_k = p_.launch_robot_at_kick ? (q_kick - kick_pos).norm() : 1e9;
-    if (std::min(d_r, d_k) < bd) {
+    // Each distance less what an accelerating robot may be off its extrapolation.
+    auto slack = [&](double t) { return 0.5 * p_.launch_robot_acc * (now.t - t) * (now.t - t); };
+    const double d_r = (q_rest - p_in).norm() - slack(rest->t);
+    const double d_k = p_.launch_robot_at_kick ? (q_kick - kick_pos).norm() - slack(tk) : 1e9;
+    if (std::min(d_r, d_k) < std::min(bd, p_.contact_dist)) {
       bd = std::min(d_r, d_k);
       who = &r;
       normal = d_r <= d_k ? Vec2(p_in - q_rest) : Vec2(kick_pos - q_kick);
@@ -317,11 +319,16 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
     c.cand.active = false;
     c.contact.active = false;
   }
+  // A history that starts now (after a gap, a reset or at a camera new to the ball).
+  if (c.n == 0) c.after_gap = true;
+  if (c.n >= p_.launch_max_after) c.after_gap = false;
   const Sample now{t, pos};
   std::optional<KickEvent> result;
   const double last_kick_before = last_kick_;
   const KickDetectorStats stats_before = s_;
-  if (c.n > 0) {
+  // Right after a long gap the launch cue first (see launch_first_after_gap).
+  if (p_.launch && p_.launch_first_after_gap && c.after_gap) result = observe_launch(c, now, robots);
+  if (c.n > 0 && !result) {
     const Sample& prev = c.hist[c.n - 1];
     const double dt = now.t - prev.t;
     const Vec2 v = (now.pos - prev.pos) / dt;
@@ -413,7 +420,7 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
     }
   }
   // The launch and contact cues only for kicks the pair rules did not take.
-  if (p_.launch && !result) result = observe_launch(c, now, robots);
+  if (p_.launch && !result && !(p_.launch_first_after_gap && c.after_gap)) result = observe_launch(c, now, robots);
   if (p_.release && c.n > 0 && !result) result = observe_release(c, now, robots);
   // A kick back-tracked to before the last kick was detected, or detected within
   // min_interval of it, is that kick seen again, not a new one: after a long

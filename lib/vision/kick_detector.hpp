@@ -114,6 +114,14 @@ struct KickDetectorParams {
   // detections after it must fit the line (the back-track across the gap needs a good
   // velocity). The robot is looked for at the back-tracked kick time.
   double launch_max_hidden = 0.25;   // longest gap between the track and the first detection after it [s]
+  // The robots are known now; their positions at the contact are extrapolated back at
+  // constant velocity, which across a long gap misses a robot that accelerated: the
+  // search radius grows by 0.5 * launch_robot_acc * dt^2 (dt = now - contact time).
+  double launch_robot_acc = 3.0;     // [m/s^2]
+  // After such a gap the pair rules can fire on the first pairs after it, with a kick
+  // time back-tracked only to the first detection; the launch cue, which back-tracks
+  // across the gap, is asked first while this camera's history is that short.
+  bool launch_first_after_gap = true;
   // A kick back-tracked to before the previous kick's detection, or detected within
   // min_interval of it, is that kick seen again (after a long back-track min_interval
   // from the kick time can end while the ball is still leaving its kicker).
@@ -179,6 +187,7 @@ class KickDetector {
     std::uint32_t id = 0;
     std::array<Sample, 16> hist{};  // release_window + pre_window at 75 Hz
     int n = 0;
+    bool after_gap = false;  // the history is younger than launch_max_after detections
     Candidate cand;
     Contact contact;
   };

@@ -472,6 +472,10 @@ TEST(VisionKickDetector, KickBehindTheRobotIsBacktrackedToTheContact) {
   const HiddenResult with = hidden_kicks(KickDetectorParams{});
   KickDetectorParams old_robot;
   old_robot.launch_robot_at_kick = false;
+  // The later rules that also reach a robot that was further away at the last
+  // detection (acceleration slack, launch cue first after a gap) off too.
+  old_robot.launch_robot_acc = 0;
+  old_robot.launch_first_after_gap = false;
   const HiddenResult without = hidden_kicks(old_robot);
   std::cout << "kicks behind the robot: " << with.detected << "/" << with.total << " found, " << with.on_time
             << " on time (worst first kick time " << with.worst << " s), " << with.extra
@@ -638,9 +642,11 @@ HiddenLaunchResult hidden_launches(const KickDetectorParams& p) {
     bool on_time = false;
     for (double t = 0.5; t < 1.5; t += dt) {
       if (t > t_hit - 0.05 && t < t_hit + hidden_after) continue;
-      FusedRobot r = kicker_at(rc + u * (t - t_hit) * d + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)),
+      // The robot accelerates at 3 m/s^2 (seed 16 at 720.37 s: 2.5 -> 3 m/s in 0.16 s).
+      const double tau = t - t_hit;
+      FusedRobot r = kicker_at(rc + (u * tau + 1.5 * tau * tau) * d + Vec2(rng.normal(0, 0.001), rng.normal(0, 0.001)),
                                drive + 2.0, t)[0];
-      r.state.vel = u * d + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
+      r.state.vel = (u + 3.0 * tau) * d + Vec2(rng.normal(0, 0.05), rng.normal(0, 0.05));
       const Vec2 truth = t < t_hit ? before.pos_at(t - 0.5) : after.pos_at(t - t_hit);
       if (auto ev = det.observe(0, t, truth + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003)), {r})) {
         if (++kicks > 1) continue;
@@ -663,7 +669,38 @@ TEST(VisionKickDetector, LaunchHiddenLongerThanMaxGapIsBacktracked) {
   const HiddenLaunchResult without = hidden_launches(short_gap);
   std::cout << "launches hidden > max_gap: " << with.on_time << "/" << with.total << " on time (worst kick time "
             << with.worst << " s, " << with.extra << " twice); gap limited to max_gap: " << without.on_time << "\n";
+  KickDetectorParams pairs_first;
+  pairs_first.launch_first_after_gap = false;
+  const HiddenLaunchResult late = hidden_launches(pairs_first);
+  KickDetectorParams no_slack;
+  no_slack.launch_robot_acc = 0;
+  const HiddenLaunchResult far = hidden_launches(no_slack);
+  std::cout << "  pair rules first: " << late.on_time << "; no robot acceleration slack: " << far.on_time << "\n";
+  // Measured 36/40 on time (the others 27-31 ms off), none with max_gap, 23 without the slack.
   EXPECT_GE(with.on_time, with.total - 4);
   EXPECT_EQ(with.extra, 0);
   EXPECT_LE(without.on_time, with.on_time - 15);
+  EXPECT_LE(far.on_time, with.on_time - 8);  // the robot accelerated while the ball was hidden
+  EXPECT_GE(late.on_time, with.on_time - 2);
+}
+
+// Seed 19 at 846.31 s (1.5 mm, both noise levels missed): yellow 3 at 1.8 m/s hits a
+// ball rolling at 1.1 m/s; camera 5 loses it from 45 ms before the contact to 88 ms
+// after it. At the third detection after the gap the pair rules fired with the kick
+// time back-tracked within the detections after the gap (+90 ms: a miss and a false
+// kick); asked first, the launch cue back-tracks across the gap to the contact.
+TEST(VisionKickDetector, LaunchCueFirstAfterAGap) {
+  const Recorded rec{{{-0.0986, {-0.6405, 0.6344}}, {-0.0855, {-0.6302, 0.6433}}, {-0.0719, {-0.6204, 0.6527}},
+                      {-0.0588, {-0.6110, 0.6620}}, {-0.0454, {-0.6000, 0.6737}}, {+0.0879, {-0.4286, 0.6561}},
+                      {+0.1014, {-0.4112, 0.6499}}, {+0.1148, {-0.3901, 0.6411}}, {+0.1282, {-0.3721, 0.6330}},
+                      {+0.1415, {-0.3561, 0.6267}}, {+0.1546, {-0.3393, 0.6190}}},
+                     {-0.628, 0.800}, {1.79, 0.0}, {3.0, 0.0}, 1.84};
+  const std::vector<KickEvent> with = replay(rec, KickDetectorParams{});
+  ASSERT_EQ(with.size(), 1u);
+  EXPECT_NEAR(with[0].t_kick, 10.0, 0.03);
+  KickDetectorParams pairs_first;
+  pairs_first.launch_first_after_gap = false;
+  const std::vector<KickEvent> late = replay(rec, pairs_first);
+  ASSERT_FALSE(late.empty());
+  EXPECT_GT(std::abs(late[0].t_kick - 10.0), 0.05);
 }
