@@ -299,6 +299,7 @@ void VisionScorer::add_output(const Envelope& env) {
 VisionScore VisionScorer::finish() {
   if (!kicks_found_) find_true_kicks();
   const double frame = 1.0 / o_.camera_rate;
+  std::sort(detections_.begin(), detections_.end());
   std::vector<bool> used(out_kicks_.size(), false);
   std::vector<double> delays, delays_kicker, delays_collision;
   for (auto& k : s_.kicks) {
@@ -321,6 +322,23 @@ VisionScore VisionScorer::finish() {
     if (k.deflection) {
       if (k.speed >= o_.min_kick_speed) ++s_.deflection_counted, s_.deflection_detected += k.detected;
       continue;  // not a kick: no recall bar, no chip classification
+    }
+    if (k.speed >= o_.min_kick_speed && !detections_.empty()) {
+      // The end of this kick's scenario: the truth stops, has a gap or the ball is placed.
+      auto it = std::upper_bound(truth_.begin(), truth_.end(), k.t_true, [](double x, const Truth& s) { return x < s.t; });
+      double t_end = it == truth_.end() ? k.t_true : (it - 1)->t;
+      for (; it != truth_.end() && it->t - t_end <= 0.04 && t_end < k.t_true + 0.5; ++it) t_end = it->t;
+      for (double tj : teleports_)
+        if (tj > k.t_true && tj < t_end) t_end = tj;
+      if (t_end < k.t_true + 0.5) {
+        const auto n = std::lower_bound(detections_.begin(), detections_.end(), t_end + 1e-9) -
+                       std::upper_bound(detections_.begin(), detections_.end(), k.t_true);
+        if (n < o_.min_kick_detections) {
+          ++s_.kicks_unreadable;
+          if (k.chip && k.apex >= o_.chip_apex) ++s_.chips_unreadable;
+          continue;
+        }
+      }
     }
     if (k.speed >= o_.min_kick_speed) {
       ++s_.kicks_counted;
@@ -423,10 +441,10 @@ std::string score_table(const VisionScore& s) {
     << "\n\n";
   std::snprintf(line, sizeof line,
                 "kicks: %llu true (>= min speed), %llu detected, recall %.1f %%, delay median %.2f / p95 %.2f camera "
-                "frames, false kicks %llu\n",
+                "frames, false kicks %llu; unreadable (scenario ended, < 2 detections) %llu\n",
                 static_cast<unsigned long long>(s.kicks_counted), static_cast<unsigned long long>(s.kicks_detected),
                 100 * s.kick_recall, s.kick_delay_median, s.kick_delay_p95,
-                static_cast<unsigned long long>(s.false_kicks));
+                static_cast<unsigned long long>(s.false_kicks), static_cast<unsigned long long>(s.kicks_unreadable));
   o << line;
   std::snprintf(line, sizeof line,
                 "  by class: kicker kicks %llu/%llu (recall %.1f %%, delay median %.2f), robot collisions %llu/%llu "
@@ -473,7 +491,8 @@ std::string score_json(const VisionScore& s) {
                 {"delay_p95_frames", s.kick_delay_p95}, {"false", s.false_kicks},
                 {"chips_counted", s.chips_counted},   {"chips_correct", s.chips_correct},
                 {"flats_counted", s.flats_counted},   {"flats_called_chip", s.flats_called_chip},
-                {"chips_unreadable", s.chips_unreadable}};
+                {"chips_unreadable", s.chips_unreadable},
+                {"kicks_unreadable", s.kicks_unreadable}};
   j["kicks"]["kicker"] = {{"counted", s.kicker_counted}, {"detected", s.kicker_detected},
                           {"recall", s.kicker_recall}, {"delay_median_frames", s.kicker_delay_median}};
   j["kicks"]["collision"] = {{"counted", s.collision_counted}, {"detected", s.collision_detected},

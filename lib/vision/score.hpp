@@ -27,6 +27,10 @@ namespace sslkit::vision {
 struct ScoreOptions {
   double camera_rate = 75;        // camera frame rate for delays in frames [Hz]
   double min_kick_speed = 1.0;    // kicks slower than this do not count for recall [m/s]
+  // A kick whose scenario ends (truth stops or the ball is placed) within 0.5 s with fewer than
+  // this many raw ball detections after it cannot be seen by any tracker: it is left out of
+  // recall and counted as unreadable. Needs the raw detections (add_ball_detection).
+  int min_kick_detections = 2;
   double chip_apex = 0.3;         // chips at least this high count for classification [m]
   double chip_frames = 8;         // classification is read this many camera frames after the kick [1]
   double near_robot = 0.2;        // ball centre within this of a robot centre: "near robot" [m]
@@ -129,6 +133,9 @@ struct VisionScore {
   // so they are left out of chips_counted and counted here.
   std::uint64_t chips_unreadable = 0;
   std::uint64_t flats_counted = 0, flats_called_chip = 0;
+  // Kicks (>= min_kick_speed, not deflections) left out of every count because their scenario
+  // ended with fewer than min_kick_detections raw ball detections after them (ScoreOptions).
+  std::uint64_t kicks_unreadable = 0;
 };
 
 class VisionScorer {
@@ -137,6 +144,9 @@ class VisionScorer {
   // Truth first (all of it), then the outputs in order.
   void add_truth(const WorldState& w);
   void add_output(const Envelope& env);
+  // The capture time of a raw camera frame that saw a ball (any order, before finish()).
+  // Without any, no kick is left out as unreadable.
+  void add_ball_detection(double t_capture) { detections_.push_back(t_capture); }
   VisionScore finish();
 
  private:
@@ -172,6 +182,7 @@ class VisionScorer {
   bool kicks_found_ = false;
   std::vector<double> true_kick_times_;
   std::vector<double> teleports_;
+  std::vector<double> detections_;  // raw ball detection times (sorted in finish)
 };
 
 // A readable table and the JSON report.

@@ -194,3 +194,55 @@ TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
   EXPECT_EQ(cut.chips_unreadable, 1u);
   EXPECT_TRUE(cut.kicks[0].detected);
 }
+
+// A kick its scenario cuts off (the truth stops soon after it) with fewer than two raw ball
+// detections after it can be seen by no tracker: left out of recall as unreadable. With two
+// detections, or a truth that goes on, it counts (and here is missed: no output has it).
+TEST(VisionScore, KickCutOffByTheEndOfItsScenarioIsUnreadable) {
+  sim::World w;
+  const int r = w.add_robot(sim::TeamColor::kBlue, 3, Vec2(0, 0), 0);
+  w.teleport_ball(Vec3(0.35, 0, 0));
+  sim::SimCommand cmd = sim::SimCommand::local({1.0, 0}, 0);
+  cmd.kick_speed = 4.0;
+  w.set_command(r, cmd);
+  std::vector<WorldState> truth;
+  for (int i = 0; i < 1500; ++i) {
+    if (i % 10 == 0) {
+      truth.emplace_back();
+      w.to_truth(&truth.back());
+    }
+    w.step();
+    if (i == 600) w.set_command(r, sim::SimCommand::stop());
+  }
+  VisionScorer probe(ScoreOptions{});
+  for (const auto& s : truth) probe.add_truth(s);
+  const VisionScore found = probe.finish();
+  ASSERT_EQ(found.kicks.size(), 1u);
+  ASSERT_FALSE(found.kicks[0].chip);
+  ASSERT_GE(found.kicks[0].speed, 1.0);
+  const double tk = found.kicks[0].t_true;
+  const double frame = 1.0 / 75;
+  auto score = [&](double truth_end, int detections_after) {
+    VisionScorer sc(ScoreOptions{});
+    for (const auto& s : truth)
+      if (s.t() <= truth_end) sc.add_truth(s);
+    for (double t = tk - 1.0; t < tk; t += frame) sc.add_ball_detection(t);
+    for (int i = 1; i <= detections_after; ++i) sc.add_ball_detection(tk + i * frame);
+    Envelope env;
+    env.mutable_world()->set_t(tk + 0.01);
+    sc.add_output(env);
+    return sc.finish();
+  };
+  const VisionScore cut1 = score(tk + 3 * frame, 1);
+  EXPECT_EQ(cut1.kicks_unreadable, 1u);
+  EXPECT_EQ(cut1.kicks_counted, 0u);
+  EXPECT_EQ(cut1.flats_counted, 0u);
+  const VisionScore cut2 = score(tk + 3 * frame, 2);
+  EXPECT_EQ(cut2.kicks_unreadable, 0u);
+  EXPECT_EQ(cut2.kicks_counted, 1u);
+  EXPECT_EQ(cut2.kicks_detected, 0u);
+  // The scenario goes on: a long occlusion is the tracker's problem, the kick counts.
+  const VisionScore on = score(1e9, 1);
+  EXPECT_EQ(on.kicks_unreadable, 0u);
+  EXPECT_EQ(on.kicks_counted, 1u);
+}

@@ -2,6 +2,7 @@
 // Thin: reading and options here; the metrics are lib/vision/score.
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "commands.hpp"
 #include "core/cli.hpp"
@@ -29,7 +30,7 @@ Command add_vision(CLI::App& parent) {
   auto* app = c.app;
   app->add_option("OUTPUT", a->output, "ssl-vision-fuse output (world or tracked envelopes; - = stdin)")->required();
   app->add_option("TRUTH", a->truth, "truth stream from `ssl-evaluate generate --truth`")->required();
-  app->add_option("--vision", a->vision, "the vision log the output came from (camera positions: seam regime)");
+  app->add_option("--vision", a->vision, "the vision log the output came from (camera positions: seam regime; ball detections: a kick whose scenario ends before 2 detections is unreadable)");
   app->add_option("--json", a->json, "also write the report as JSON to this file (- = stdout)");
   app->add_option("--camera-rate", a->opt.camera_rate, "camera frame rate for delays in frames [Hz]")
       ->capture_default_str()
@@ -44,13 +45,19 @@ Command add_vision(CLI::App& parent) {
       ->capture_default_str();
   c.run = [a] {
     vision::ScoreOptions opt = a->opt;
+    std::vector<double> ball_seen;  // raw ball detection times: which kicks are readable at all
     if (!a->vision.empty()) {
       EnvelopeReader vr(a->vision);
       Envelope env;
-      while (vr.next(env))
-        if (env.has_vision() && env.vision().has_geometry()) opt.cameras.update(env.vision().geometry());
+      while (vr.next(env)) {
+        if (!env.has_vision()) continue;
+        if (env.vision().has_geometry()) opt.cameras.update(env.vision().geometry());
+        if (env.vision().has_detection() && env.vision().detection().balls_size() > 0)
+          ball_seen.push_back(env.vision().detection().t_capture());
+      }
     }
     vision::VisionScorer scorer(opt);
+    for (double t : ball_seen) scorer.add_ball_detection(t);
     {
       EnvelopeReader tr(a->truth);
       Envelope env;
