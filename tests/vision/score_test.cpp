@@ -143,13 +143,14 @@ TEST(VisionScore, CollisionDetectionsAreNotFalseKicks) {
 // A chip is read chip_frames after the kick. When the truth ends (a scenario's last frame)
 // before that time, no output can exist to read: the chip is left out (chips_unreadable), not
 // counted as missed; with the truth running on, the same chip and outputs count as correct.
-TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
+// One robot drives onto a ball and kicks it (chip if kick_angle > 0); truth every 10 ms, 1.5 s.
+std::vector<WorldState> one_kick_truth(double kick_speed, double kick_angle) {
   sim::World w;
   const int r = w.add_robot(sim::TeamColor::kBlue, 3, Vec2(0, 0), 0);
   w.teleport_ball(Vec3(0.35, 0, 0));
   sim::SimCommand cmd = sim::SimCommand::local({1.0, 0}, 0);
-  cmd.kick_speed = 5.0;
-  cmd.kick_angle = 0.7853981633974483;
+  cmd.kick_speed = kick_speed;
+  cmd.kick_angle = kick_angle;
   w.set_command(r, cmd);
   std::vector<WorldState> truth;
   for (int i = 0; i < 1500; ++i) {
@@ -160,6 +161,11 @@ TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
     w.step();
     if (i == 600) w.set_command(r, sim::SimCommand::stop());
   }
+  return truth;
+}
+
+TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
+  const std::vector<WorldState> truth = one_kick_truth(5.0, 0.7853981633974483);
   VisionScorer probe(ScoreOptions{});
   for (const auto& s : truth) probe.add_truth(s);
   const VisionScore found = probe.finish();
@@ -199,21 +205,7 @@ TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
 // detections after it can be seen by no tracker: left out of recall as unreadable. With two
 // detections, or a truth that goes on, it counts (and here is missed: no output has it).
 TEST(VisionScore, KickCutOffByTheEndOfItsScenarioIsUnreadable) {
-  sim::World w;
-  const int r = w.add_robot(sim::TeamColor::kBlue, 3, Vec2(0, 0), 0);
-  w.teleport_ball(Vec3(0.35, 0, 0));
-  sim::SimCommand cmd = sim::SimCommand::local({1.0, 0}, 0);
-  cmd.kick_speed = 4.0;
-  w.set_command(r, cmd);
-  std::vector<WorldState> truth;
-  for (int i = 0; i < 1500; ++i) {
-    if (i % 10 == 0) {
-      truth.emplace_back();
-      w.to_truth(&truth.back());
-    }
-    w.step();
-    if (i == 600) w.set_command(r, sim::SimCommand::stop());
-  }
+  const std::vector<WorldState> truth = one_kick_truth(4.0, 0.0);
   VisionScorer probe(ScoreOptions{});
   for (const auto& s : truth) probe.add_truth(s);
   const VisionScore found = probe.finish();
