@@ -164,11 +164,22 @@ std::vector<WorldState> one_kick_truth(double kick_speed, double kick_angle) {
   return truth;
 }
 
-TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
-  const std::vector<WorldState> truth = one_kick_truth(5.0, 0.7853981633974483);
+// The truth's kicks as the scorer finds them (no outputs).
+VisionScore true_kicks(const std::vector<WorldState>& truth) {
   VisionScorer probe(ScoreOptions{});
   for (const auto& s : truth) probe.add_truth(s);
-  const VisionScore found = probe.finish();
+  return probe.finish();
+}
+
+// A scorer fed the truth up to `end` (a scenario cut off there).
+void add_truth_until(VisionScorer& sc, const std::vector<WorldState>& truth, double end) {
+  for (const auto& s : truth)
+    if (s.t() <= end) sc.add_truth(s);
+}
+
+TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
+  const std::vector<WorldState> truth = one_kick_truth(5.0, 0.7853981633974483);
+  const VisionScore found = true_kicks(truth);
   ASSERT_EQ(found.kicks.size(), 1u);
   ASSERT_TRUE(found.kicks[0].chip);
   ASSERT_GE(found.kicks[0].apex, 0.3);
@@ -177,8 +188,7 @@ TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
   // The fusion's outputs: a chip from 2 frames after the kick, every frame, to `t_end`.
   auto score = [&](double truth_end, double out_end) {
     VisionScorer sc(ScoreOptions{});
-    for (const auto& s : truth)
-      if (s.t() <= truth_end) sc.add_truth(s);
+    add_truth_until(sc, truth, truth_end);
     for (double t = tk + 2 * frame; t <= out_end; t += frame) {
       Envelope env;
       WorldState* o = env.mutable_world();
@@ -206,9 +216,7 @@ TEST(VisionScore, ChipKickedAtTheEndOfTheTruthIsLeftOut) {
 // detections, or a truth that goes on, it counts (and here is missed: no output has it).
 TEST(VisionScore, KickCutOffByTheEndOfItsScenarioIsUnreadable) {
   const std::vector<WorldState> truth = one_kick_truth(4.0, 0.0);
-  VisionScorer probe(ScoreOptions{});
-  for (const auto& s : truth) probe.add_truth(s);
-  const VisionScore found = probe.finish();
+  const VisionScore found = true_kicks(truth);
   ASSERT_EQ(found.kicks.size(), 1u);
   ASSERT_FALSE(found.kicks[0].chip);
   ASSERT_GE(found.kicks[0].speed, 1.0);
@@ -216,8 +224,7 @@ TEST(VisionScore, KickCutOffByTheEndOfItsScenarioIsUnreadable) {
   const double frame = 1.0 / 75;
   auto score = [&](double truth_end, int detections_after) {
     VisionScorer sc(ScoreOptions{});
-    for (const auto& s : truth)
-      if (s.t() <= truth_end) sc.add_truth(s);
+    add_truth_until(sc, truth, truth_end);
     for (double t = tk - 1.0; t < tk; t += frame) sc.add_ball_detection(t);
     for (int i = 1; i <= detections_after; ++i) sc.add_ball_detection(tk + i * frame);
     Envelope env;
