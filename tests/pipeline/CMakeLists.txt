@@ -8,3 +8,5 @@ sslkit_test(test_pipeline_generate SOURCES generate_test.cpp run_tool.cpp DEPS s
 add_dependencies(test_pipeline_generate ssl-evaluate)
 sslkit_test(test_pipeline_live_kick SOURCES live_kick_test.cpp DEPS sslkit_core)
 add_dependencies(test_pipeline_live_kick ssl-vision-fuse ssl-plan-freekick ssl-radio ssl-evaluate)
+sslkit_test(test_pipeline_trace SOURCES trace_test.cpp run_tool.cpp DEPS sslkit_core)
+add_dependencies(test_pipeline_trace ssl-evaluate)
