@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <mutex>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "eval/defense_model.hpp"
+#include "io/bytes.hpp"
 #include "eval/model_defender.hpp"
 
 namespace sslkit::eval {
@@ -72,6 +74,7 @@ sim::Controller primitive_attacker() { return sim::make_attacker(); }
 
 namespace {
 std::mutex g_trace_mu;
+std::unique_ptr<ByteSink> g_trace_sink;  // --trace FILE
 std::FILE* trace_file() {
   static std::FILE* f = [] {
     const char* p = std::getenv("SSLKIT_KICK_TRACE");
@@ -116,15 +119,29 @@ void trace_events(const sim::World& w, const sim::RefereeModel& ref, nlohmann::j
 }
 }  // namespace
 
-bool kick_trace_enabled() { return trace_file() != nullptr; }
+bool kick_trace_enabled() { return g_trace_sink != nullptr || trace_file() != nullptr; }
 
 void kick_trace_write(const std::string& line) {
+  if (g_trace_sink) {
+    std::lock_guard<std::mutex> lk(g_trace_mu);
+    g_trace_sink->write(line.data(), line.size());
+    g_trace_sink->write("\n", 1);
+    return;
+  }
   std::FILE* f = trace_file();
   if (!f) return;
   std::lock_guard<std::mutex> lk(g_trace_mu);
   std::fputs(line.c_str(), f);
   std::fputc('\n', f);
   std::fflush(f);
+}
+
+void kick_trace_open(const std::string& path) { g_trace_sink = open_output_file(path); }
+
+void kick_trace_commit() {
+  if (!g_trace_sink) return;
+  g_trace_sink->commit();
+  g_trace_sink.reset();
 }
 
 namespace {

@@ -60,14 +60,19 @@ KickResult classify(sim::Outcome o, const KickTrace& trace);
 // Watches world events after each step and fills the trace (our team = blue).
 void trace_step(const sim::World& w, double max_ball_speed, KickTrace& trace);
 
-// Diagnostic kick trace (issue 9 calibration of the planner's race): when the environment
-// variable SSLKIT_KICK_TRACE names a file, every kick appends one JSON line (opponent, policy,
+// Diagnostic kick trace (issue 9 calibration of the planner's race): after kick_trace_open(FILE)
+// (`ssl-evaluate run --trace FILE`), or when the environment variable SSLKIT_KICK_TRACE names a file
+// (appended to; for runs through other tools), every kick writes one JSON line (opponent, policy,
 // index, outcome, and the ball events of the kick: kicks, touches, captures, releases, goal,
 // out, with every robot's position, velocity and orientation at our kicks and at every capture),
 // and the planner appends its decisions (lib/eval/planner_attacker.cpp). Lines of several threads
 // never interleave; their order is not deterministic (join them by opponent, policy, index).
 bool kick_trace_enabled();
 void kick_trace_write(const std::string& line);
+// Opens FILE for the trace (written atomically: it appears at kick_trace_commit). Call both
+// before and after the batch, not while kicks are played.
+void kick_trace_open(const std::string& path);
+void kick_trace_commit();
 
 // The factory the runner uses for --fast (truth) mode.
 SimulatorFactory make_kick_simulator(const BatchConfig& config, KickSimSettings settings);

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "eval/batch.hpp"
 #include "eval/full_chain.hpp"
+#include "eval/kick_sim.hpp"
 #include "eval/outputs.hpp"
 
 namespace sslkit::evaluate {
@@ -15,6 +16,7 @@ Command add_run(CLI::App& parent) {
     eval::BatchOptions batch;
     eval::ReportOutputs out;
     bool profile = false;
+    std::string trace;
   };
   auto opt = std::make_shared<Options>();
   Command c;
@@ -39,6 +41,10 @@ Command add_run(CLI::App& parent) {
   c.app->add_flag("--profile", opt->profile,
                   "Full chain: print the CPU time per kick of each stage (camera model, fusion, policy, radio) "
                   "to stderr");
+  c.app->add_option("--trace", opt->trace,
+                    "Write a diagnostic trace to FILE: one JSON line per kick (ball events, robot states at "
+                    "kicks and captures) and per planner decision")
+      ->type_name("FILE");
   opt->out.add_options(*c.app);
   c.app->footer(
       "Examples:\n"
@@ -49,7 +55,9 @@ Command add_run(CLI::App& parent) {
   c.run = [opt] {
     opt->out.thresholds();  // usage errors before any work
     eval::ChainProfile prof;
+    if (!opt->trace.empty()) eval::kick_trace_open(opt->trace);
     eval::Report r = eval::run_evaluation(opt->batch, opt->profile ? &prof : nullptr);
+    eval::kick_trace_commit();
     if (opt->profile) {
       if (opt->batch.fast)
         std::cerr << "ssl-evaluate run: --profile measures the full chain; nothing to report with --fast\n";
