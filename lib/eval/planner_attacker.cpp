@@ -28,6 +28,10 @@ void trace_plan(const KickSetup& k, const Plan& p, double t) {
   nlohmann::json oc = nlohmann::json::object();
   for (const auto& o : p.outcomes()) oc[o.name()] = o.probability();
   j["oc"] = std::move(oc);
+  // The routines' root values of the last full choice (every routine while tracing, below).
+  nlohmann::json alt = nlohmann::json::array();
+  for (const auto& a : p.alternatives()) alt.push_back({a.routine(), a.expected_value()});
+  j["alt"] = std::move(alt);
   kick_trace_write(j.dump());
 }
 
@@ -90,6 +94,8 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     // The planner may choose any routine from any restart, too: it then has every fixed
     // routine among its options (measured, seed 2017, 400 kicks: 22 -> 26 goals).
     co.planner.search.match_zone = false;
+    // Tracing: every routine's root value goes into the plan lines (reporting only).
+    if (kick_trace_enabled()) co.planner.alternatives = 64;
     // The book outlives the controller: the factory (holding `book`) lives for the whole batch.
     return std::make_unique<plan::Controller>(*book, opp, co);
   };

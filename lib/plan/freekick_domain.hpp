@@ -53,7 +53,12 @@ struct SearchOptions {
   double dribble_step = 0.5;        // [m]
   int followup_receivers = 2;       // pass candidates after a reception (closest to goal first)
   int opp_samples = 1;              // random opponent displacements per timed primitive
-  double opp_random_speed = 0.8;    // [m/s] radius rate of the random opponent motion
+  // [m/s] Radius rate of the random opponent motion (the paper's transition model). 0: the
+  // opponents hold their set-up while we form (what the defences do). With one random step per
+  // timed primitive, maximised over ~60 routines and their actions, the search picked lucky
+  // samples: at 0.8, value 0.53 per kick at the command vs 0.16 scored; at 0, 24 % vs 16 % goals
+  // (training seed 2, fast, 300 kicks; s7-choice note).
+  double opp_random_speed = 0.0;
   double max_shot_distance = 7.0;   // [m] no shot candidates from farther
   double turn_rate = 6.0;           // [rad/s] the holder turning with the ball
   double turn_settle = 0.1;         // [s] added to every turn

@@ -105,6 +105,14 @@ struct MaxqConfig {
   double max_seconds = 0;           // [s] wall time from the start of plan() (0 = unlimited; not
                                     // deterministic); plan_until() takes an absolute deadline instead
   BudgetMode budget_mode = BudgetMode::kFallback;
+  // kFallback with a node budget: the root's children share it equally (each gets what is left
+  // divided by the children still to search; unused nodes pass on). Depth first (false), the
+  // first children take it all: the batch evaluation's 10000 nodes over 60 routines search only
+  // the first 13 of the book (the corner routines), the rest keep the fallback value 0. Off by
+  // default: with the free-kick domain each routine then gets ~170 nodes, its Position branch
+  // (searched first) takes them, and the goals did not rise (training seed 2, fast, 300
+  // kicks: 68 vs 72; s7-choice note). A larger choice budget is the other way.
+  bool root_share = false;
   std::uint64_t seed = 1;
 };
 
@@ -165,6 +173,8 @@ class MaxqPlanner {
   Evaluation plan_until(const Action& root, const S& s, std::int64_t deadline_ns) {
     deadline_ns_ = deadline_ns;
     stats_ = {};
+    share_end_ = 0;
+    share_hit_ = false;
     root_children_.clear();
     ++generation_;  // the cache is per decision: a new state of the world invalidates it
     rng_.reseed(cfg_.seed);
@@ -214,6 +224,7 @@ class MaxqPlanner {
   // A fresh budget (nodes, max_seconds from now); the cache and Rng carry on.
   Evaluation evaluate(const Action& task, const S& s) {
     stats_ = {};
+    share_end_ = 0;
     deadline_ns_ = kNoDeadline;
     if (cfg_.max_seconds > 0) deadline_ns_ = monotonic_ns() + static_cast<std::int64_t>(cfg_.max_seconds * 1e9);
     std::vector<int> d(static_cast<std::size_t>(dom_.num_tasks()), 0);
@@ -240,6 +251,10 @@ class MaxqPlanner {
 
   bool budget_spent() {
     if (stats_.budget_exhausted) return true;
+    if (share_end_ && stats_.nodes >= share_end_) {
+      share_hit_ = true;  // this root child's share only; the next one gets its own
+      return true;
+    }
     if (cfg_.max_nodes && stats_.nodes >= cfg_.max_nodes) stats_.budget_exhausted = true;
     // Reading the clock (vDSO) costs a few tens of ns, an expansion about 0.5 us: check every time.
     if (deadline_ns_ != kNoDeadline) {
@@ -307,9 +322,15 @@ class MaxqPlanner {
     const auto my_level = static_cast<std::size_t>(level_);
     dom_.children(a, s, scratch(kid_pool_, level_));
     ++level_;
+    const bool share = is_root && cfg_.root_share && cfg_.max_nodes > 0 && cfg_.budget_mode == BudgetMode::kFallback;
+    std::uint64_t share_left = share ? kid_pool_[my_level].size() : 0;
     for (std::size_t ki = 0; ki < kid_pool_[my_level].size(); ++ki) {
       // Copy: deeper levels may grow kid_pool_ and move this level's vector.
       const Action k = kid_pool_[my_level][ki];
+      if (share) {
+        const std::uint64_t left = cfg_.max_nodes > stats_.nodes ? cfg_.max_nodes - stats_.nodes : 0;
+        share_end_ = stats_.nodes + std::max<std::uint64_t>(1, left / std::max<std::uint64_t>(1, share_left--));
+      }
       if (!dom_.is_primitive(k.task) && dom_.terminal(k, s)) continue;
       // kStop: past the deadline a node with a known best child closes at once.
       if (out.value != kNegInf && stopping()) break;
@@ -337,6 +358,10 @@ class MaxqPlanner {
       }
     }
     --level_;
+    if (share) {
+      share_end_ = 0;
+      if (share_hit_) stats_.budget_exhausted = true;  // some child was cut short by its share
+    }
     // A node closed early by kStop holds a partial value: not for the cache.
     if (slot && !(cfg_.budget_mode == BudgetMode::kStop && stats_.budget_exhausted)) {
       slot = &cache_[key & (cache_.size() - 1)];
@@ -454,6 +479,8 @@ class MaxqPlanner {
   std::vector<CacheEntry> cache_;
   std::uint64_t generation_ = 0;
   std::int64_t deadline_ns_ = kNoDeadline;
+  std::uint64_t share_end_ = 0;  // root_share: node count at which the current root child's share ends (0: none)
+  bool share_hit_ = false;       // some root child ran out of its share in this decision
   std::vector<int> depth_;
   Branch hint_;
   MaxqStats stats_;

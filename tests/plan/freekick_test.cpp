@@ -606,3 +606,37 @@ TEST(PlanFreeKick, OneTouchValueCountsTheExecutionShare) {
 }
 
 }  // namespace
+
+TEST(PlanFreeKick, PlanningOpponentsHoldTheirSetUpWhileWeForm) {
+  // SearchOptions::opp_random_speed 0: one random step per timed primitive, maximised over
+  // ~60 routines and their actions, picked lucky samples (seed 2: value at the command 0.53 per
+  // kick, scored 0.16; s7-choice note). The defences hold their slots before the kick.
+  EXPECT_EQ(SearchOptions{}.opp_random_speed, 0.0);
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  OpponentConfig opp;
+  FreeKickDomain dom(book, opp, rules);
+  FkState s = corner_state(rules.field);
+  dom.prepare(s, 0);
+  Rng rng(7);
+  std::vector<Outcome<FkState>> out;
+  for (std::size_t c = 0; c < dom.contexts().size(); ++c) {
+    Action pos{kPosition, FreeKickDomain::pack(kPosition, static_cast<int>(c), 0)};
+    if (!dom.active(pos, s)) continue;
+    out.clear();
+    dom.terminal_states(pos, s, rng, out);
+    ASSERT_FALSE(out.empty());
+    for (int j = 0; j < s.n_theirs; ++j)
+      EXPECT_EQ(out[0].state.theirs[static_cast<std::size_t>(j)].pos, s.theirs[static_cast<std::size_t>(j)].pos);
+  }
+  // So the decision no longer depends on the seed.
+  PlannerOptions a, b;
+  a.seed = 1;
+  b.seed = 99;
+  a.max_nodes = b.max_nodes = 20000;
+  FreeKickPlanner pa(book, opp, rules, a), pb(book, opp, rules, b);
+  Decision da = pa.decide(s, 0), db = pb.decide(s, 0);
+  ASSERT_TRUE(da.valid && db.valid);
+  EXPECT_EQ(da.routine_name, db.routine_name);
+  EXPECT_DOUBLE_EQ(da.value, db.value);
+}

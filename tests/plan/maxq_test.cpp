@@ -451,3 +451,67 @@ TEST(PlanMaxq, ImportanceSampledCompletionConvergesAndIsDeterministic) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Root share of a node budget: Root -> Opt(k), k < 4; Opt(k) is a chain of kOptLen Move
+// primitives worth 1 each (2 for the last option). A budget for about half the tree, spent depth
+// first, searched the first options fully and left the best (last) one at its fallback 0.
+namespace {
+struct OptState {
+  int steps = 0;
+};
+constexpr int kOpts = 4, kOptLen = 10;
+enum OptTask { kOptRoot, kOpt, kMove, kOptTasks };
+class Options : public Domain<OptState> {
+ public:
+  int num_tasks() const override { return kOptTasks; }
+  bool is_primitive(TaskId t) const override { return t == kMove; }
+  void children(const Action& a, const OptState&, std::vector<Action>& out) const override {
+    if (a.task == kOptRoot)
+      for (int k = 0; k < kOpts; ++k) out.push_back({kOpt, k});
+    else
+      out.push_back({kMove, a.param});
+  }
+  bool active(const Action&, const OptState&) const override { return true; }
+  bool terminal(const Action& a, const OptState& s) const override { return a.task == kOpt && s.steps >= kOptLen; }
+  double reward(const Action& a, const OptState&) const override { return a.param == kOpts - 1 ? 2 : 1; }
+  double heuristic(const Action&, const OptState&) const override { return 0; }
+  void terminal_states(const Action&, const OptState& s, Rng&, std::vector<Outcome<OptState>>& out) const override {
+    out.push_back({{s.steps + 1}, 1, 0, 1});
+  }
+};
+}  // namespace
+
+TEST(PlanMaxq, NodeBudgetIsSharedAmongTheRootChildren) {
+  Options dom;
+  MaxqConfig cfg;
+  cfg.depth_limit = {1, kOptLen + 1, 1};
+  cfg.cache_slots = 0;
+  cfg.max_nodes = 50;  // the whole tree: 4 x (2 x 10 + 1) + 1 nodes
+  EXPECT_FALSE(cfg.root_share);  // opt-in
+  cfg.root_share = true;
+  MaxqPlanner<OptState> shared(dom, cfg);
+  Evaluation e = shared.plan({kOptRoot, 0}, {});
+  EXPECT_TRUE(shared.stats().budget_exhausted);
+  EXPECT_LE(shared.stats().nodes, 52u);
+  ASSERT_GE(e.branch.size, 1);
+  EXPECT_EQ(e.branch.steps[0].param, kOpts - 1);  // the best option, partly searched
+  ASSERT_EQ(shared.root_children().size(), static_cast<std::size_t>(kOpts));
+  for (const auto& c : shared.root_children()) EXPECT_GT(c.value, 0) << "option " << c.action.param << " not searched";
+
+  cfg.root_share = false;  // depth first: the first options take the whole budget
+  MaxqPlanner<OptState> greedy(dom, cfg);
+  Evaluation g = greedy.plan({kOptRoot, 0}, {});
+  ASSERT_GE(g.branch.size, 1);
+  EXPECT_EQ(g.branch.steps[0].param, 0);
+  EXPECT_EQ(greedy.root_children().back().value, 0);
+
+  cfg.max_nodes = 0;  // unlimited: the same answer either way, every option searched fully
+  for (bool share : {true, false}) {
+    cfg.root_share = share;
+    MaxqPlanner<OptState> full(dom, cfg);
+    Evaluation f = full.plan({kOptRoot, 0}, {});
+    EXPECT_EQ(f.branch.steps[0].param, kOpts - 1);
+    EXPECT_DOUBLE_EQ(f.value, 2.0 * kOptLen);
+  }
+}
