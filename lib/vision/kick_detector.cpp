@@ -69,6 +69,27 @@ KickEvent KickDetector::make_event(const Candidate& k, const Sample& prev, const
   return e;
 }
 
+void KickDetector::backtrack_before_pair(const Camera& c, const Sample& now, KickEvent* e) const {
+  if (p_.pair_moved_min <= 0 || c.n < 2) return;
+  const Sample& prev = c.hist[c.n - 1];
+  const Sample& older = c.hist[c.n - 2];
+  if (prev.t - older.t > p_.max_gap) return;
+  Vec2 p0, v;
+  if (!pre_fit(c, older, &p0, &v) || v.norm() > p_.max_speed) return;
+  const Vec2 u = (now.pos - prev.pos) / (now.t - prev.t);  // the pair's velocity: the ball in flight
+  const Vec2 dv = u - v;
+  if (dv.norm() < 1e-3) return;
+  const Vec2 dir = dv.normalized();
+  if ((prev.pos - (p0 + v * (prev.t - older.t))).dot(dir) < p_.pair_moved_min) return;
+  // Where the pair's line is closest to the pre-kick track (as the launch cue does).
+  const Vec2 d_old = now.pos + u * (older.t - now.t) - p0;
+  const double tk = std::clamp(older.t - d_old.dot(dv) / dv.squaredNorm(), older.t, prev.t);
+  e->t_kick = tk;
+  e->pos = p0 + v * (tk - older.t);
+  e->vel = (now.pos - e->pos) / std::max(now.t - tk, 1e-4);
+  if (e->vel.norm() > p_.max_speed) e->vel = u;
+}
+
 bool KickDetector::pre_fit(const Sample* hist, int n, const Sample& before, Vec2* p0, Vec2* v,
                            double window) const {
   if (window < 0) window = p_.pre_window;
@@ -411,6 +432,7 @@ std::optional<KickEvent> KickDetector::observe(std::uint32_t cam_id, double t, c
           }
           if ((sp > p_.instant_speed || two_pairs) && deviates(c, k.before, now)) {
             result = make_event(c.cand, prev, now, cam_id, !two_pairs);
+            if (!two_pairs) backtrack_before_pair(c, now, &*result);
             last_kick_ = result->t_kick;
             ++s_.kicks;
             k.active = false;

@@ -122,6 +122,16 @@ struct KickDetectorParams {
   // time back-tracked only to the first detection; the launch cue, which back-tracks
   // across the gap, is asked first while this camera's history is that short.
   bool launch_first_after_gap = true;
+  // An instant candidate (one pair faster than instant_speed) is taken to span the
+  // kick: its time is the pair's midpoint. But if the older detection of the pair
+  // already lies off the ball's pre-kick track (over ground, this camera's line fit up
+  // to the detection before it) by pair_moved_min along the kick, the kick came before
+  // it (a frame missed, or a moving kicker's ball barely faster than the kicker in the
+  // earlier pair): the time and point are back-tracked to where the pair's line meets
+  // that track, between the two detections before the newest. A chip's first pair
+  // often fires this way 10-20 ms late, and the chip fit then lost the first in-flight
+  // detection and took it for the resting ball.
+  double pair_moved_min = 0.012;     // [m]
   // A kick back-tracked to before the previous kick's detection, or detected within
   // min_interval of it, is that kick seen again (after a long back-track min_interval
   // from the kick time can end while the ball is still leaving its kicker).
@@ -194,6 +204,8 @@ class KickDetector {
   Camera& camera(std::uint32_t id);
   KickEvent make_event(const Candidate& k, const Sample& prev, const Sample& now, std::uint32_t camera,
                        bool pair_has_kick) const;
+  // See pair_moved_min: `e` from make_event with the pair (hist[n - 1], now) spanning the kick.
+  void backtrack_before_pair(const Camera& c, const Sample& now, KickEvent* e) const;
   // The newest detection `now` is off the ball's motion before `before` (see min_deviation).
   bool deviates(const Camera& c, const Sample& before, const Sample& now);
   // Line fit of this camera's detections up to `before` (position at before.t, velocity).

@@ -704,3 +704,101 @@ TEST(VisionKickDetector, LaunchCueFirstAfterAGap) {
   ASSERT_FALSE(late.empty());
   EXPECT_GT(std::abs(late[0].t_kick - 10.0), 0.05);
 }
+
+namespace {
+// A kicker driving at `robot_speed` along its heading kicks a ball at `speed` (over
+// ground, flat). `ball_rest`: the ball rests (the robot drives onto it) instead of
+// being carried along. Frames at 75 Hz from `t_first_after`, the first detection after
+// the kick; `skip`: frame indices (0 = the first after the kick) the camera missed.
+// Returns the event and the true kick time.
+std::optional<KickEvent> kick_scene(Rng& rng, double sigma, double robot_speed, double speed, double after_kick,
+                                    bool ball_rest, std::initializer_list<int> skip, double* t_kick_out,
+                                    const KickDetectorParams& p) {
+  BallParams m;
+  KickDetector det(p);
+  const double dt = 1 / 75.0;
+  const double heading = rng.uniform(-3, 3);
+  const Vec2 h = unit(heading);
+  const double t_kick = 1.0;
+  const Vec2 r_kick(0.3, -0.2);  // robot centre at the kick
+  const Vec2 ball0 = r_kick + 0.1 * h;
+  const FlatBall kick = FlatBall::kicked(ball0, (speed + robot_speed) * h, m);
+  *t_kick_out = t_kick;
+  std::optional<KickEvent> ev;
+  const double t_first = t_kick + after_kick;
+  for (int k = -20; k < 12 && !ev; ++k) {
+    if (std::find(skip.begin(), skip.end(), k) != skip.end()) continue;
+    const double t = t_first + k * dt;
+    const Vec2 robot = r_kick + robot_speed * (t - t_kick) * h;
+    const Vec2 rest = ball_rest ? ball0 : Vec2(robot + 0.1 * h);
+    const Vec2 truth = t < t_kick ? rest : kick.pos_at(t - t_kick);
+    std::vector<FusedRobot> rs = kicker_at(robot, heading, t);
+    rs[0].state.vel = robot_speed * h;
+    ev = det.observe(0, t, truth + Vec2(rng.normal(0, sigma), rng.normal(0, sigma)), rs);
+  }
+  return ev;
+}
+}  // namespace
+
+// A moving kicker drives onto a resting ball and kicks it; the camera's first detection
+// after the kick comes 3-6 ms after it (the ball 1.4-3.3 cm out) and the next frame is
+// missed, so the first fast pair starts in flight (seed 241 at 3 mm, 647.63 s: a chip
+// whose detector kick time was 20 ms late; the chip fit then lost that detection and
+// took it for the resting ball). The kick time goes back before that detection
+// (measured: 40 of 40 within 4 ms; with pair_moved_min = 0, 1 of 40).
+TEST(VisionKickDetector, InstantPairStartingInFlightIsBacktrackedBeforeIt) {
+  int on_time = 0, on_time_without = 0, found = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    for (int ablate = 0; ablate < 2; ++ablate) {
+      Rng rng(700 + trial);
+      KickDetectorParams p;
+      if (ablate) p.pair_moved_min = 0;
+      double t_kick = 0;
+      const double after = rng.uniform(0.003, 0.0045);
+      const auto ev = kick_scene(rng, 0.0015, rng.uniform(0.7, 0.9), rng.uniform(4.5, 5.0), after, true, {-1, 1},
+                                 &t_kick, p);
+      if (!ev) continue;
+      found += !ablate;
+      const bool ok = std::abs(ev->t_kick - t_kick) < 0.004 && (ev->pos - (Vec2(0.3, -0.2))).norm() < 0.14;
+      (ablate ? on_time_without : on_time) += ok;
+      if (!ablate) {
+        EXPECT_LT(std::abs(ev->t_kick - t_kick), 0.006) << "trial " << trial;
+      }
+    }
+  }
+  std::cout << "on time " << on_time << " / without the back-track " << on_time_without << " of " << found << "\n";
+  EXPECT_EQ(found, 40);
+  EXPECT_GE(on_time, 36);
+  EXPECT_LE(on_time_without, 4);   // the pair's midpoint: >= 13 ms late
+}
+
+// Guard: a kick inside the first fast pair (no frame missed, the older detection still
+// at rest or carried along by the robot) keeps the pair's time, at 3 mm noise too:
+// the back-track must not move it before the older detection.
+TEST(VisionKickDetector, KickInsideTheFirstPairKeepsItsTime) {
+  int early[2] = {0, 0}, found[2] = {0, 0};
+  double err_sum[2] = {0, 0};
+  for (int trial = 0; trial < 80; ++trial) {
+    for (int ablate = 0; ablate < 2; ++ablate) {
+      Rng rng(800 + trial);
+      KickDetectorParams p;
+      if (ablate) p.pair_moved_min = 0;
+      double t_kick = 0;
+      const double after = rng.uniform(0.001, 1 / 75.0 - 0.001);
+      const bool rest = trial % 2 == 0;  // resting ball / ball carried at up to 2 m/s
+      const auto ev = kick_scene(rng, 0.003, rest ? 0.0 : rng.uniform(0.0, 2.0), rng.uniform(3.0, 6.5), after, rest,
+                                 {}, &t_kick, p);
+      if (!ev) continue;
+      ++found[ablate];
+      const double t_prev = t_kick + after - 1 / 75.0;  // the last detection before the kick
+      early[ablate] += ev->t_kick < t_prev - 0.001;
+      err_sum[ablate] += std::abs(ev->t_kick - t_kick);
+    }
+  }
+  std::cout << "early " << early[0] << " / " << early[1] << ", mean error " << err_sum[0] / found[0] << " / "
+            << err_sum[1] / found[1] << "\n";
+  EXPECT_GE(found[0], 78);
+  EXPECT_EQ(found[0], found[1]);
+  EXPECT_LE(early[0], early[1] + 1);
+  EXPECT_LT(err_sum[0] / found[0], err_sum[1] / found[1] + 0.0005);
+}
