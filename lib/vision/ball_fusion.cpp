@@ -67,6 +67,33 @@ double BallFusion::max_dv_for(std::uint32_t cam, std::uint64_t puid, const BallH
   return v.norm() + p_.max_launch_speed * std::sqrt(1 + d * d);
 }
 
+void BallFusion::update_trails(const CameraBallTracker& tr, std::uint32_t cam) {
+  // Hypotheses this camera no longer has take their trails with them.
+  trails_.erase(std::remove_if(trails_.begin(), trails_.end(),
+                               [&](const Trail& x) {
+                                 if (x.camera != cam) return false;
+                                 for (const auto& h : tr.hypotheses())
+                                   if (h.uid == x.uid) return false;
+                                 return true;
+                               }),
+                trails_.end());
+  const std::size_t cap = static_cast<std::size_t>(std::max(p_.replay_samples, 0));
+  if (cap == 0) return;
+  for (const auto& a : assoc_) {
+    auto it = std::find_if(trails_.begin(), trails_.end(), [&](const Trail& x) { return x.uid == a.uid; });
+    if (it == trails_.end()) {
+      trails_.push_back({a.uid, cam, {}});
+      it = trails_.end() - 1;
+      it->s.reserve(cap);
+    }
+    auto& s = it->s;
+    // A detection that took back the previous update (a false blob): that one is not the ball.
+    if (a.t_retracted >= 0 && !s.empty() && s.back().t == a.t_retracted) s.pop_back();
+    if (s.size() >= cap) s.erase(s.begin());
+    s.push_back({a.t, a.raw, cam});
+  }
+}
+
 std::optional<Vec2> BallFusion::expected(double t, std::uint32_t cam) const {
   if (!has_primary_) return std::nullopt;
   if (kick_ && kick_->info.chip) {
@@ -156,6 +183,11 @@ void BallFusion::start_kick(const KickEvent& e, const std::vector<FusedRobot>& r
 }
 
 void BallFusion::end_kick() { kick_.reset(); }
+
+void BallFusion::reset_detector() {
+  detector_.reset();
+  fed_t_.clear();
+}
 
 void BallFusion::refit_kick() {
   Kick& k = *kick_;
@@ -266,7 +298,14 @@ void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const 
   }
   const bool flying = kick_ && kick_->info.chip && kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start);
   if (!flying) {
-    if (auto ev = detector_.observe(cam, t, raw, robots)) {
+    if (fed_t_.size() < static_cast<std::size_t>(std::max(p_.kick_min_history, 0))) fed_t_.push_back(t);
+    auto ev = detector_.observe(cam, t, raw, robots);
+    if (ev && p_.kick_min_history > 0 &&
+        (fed_t_.size() < static_cast<std::size_t>(p_.kick_min_history) || ev->t_kick < fed_t_.back())) {
+      ++s_.kicks_without_history;
+      ev.reset();
+    }
+    if (ev) {
       start_kick(*ev, robots);
       kick_->samples.push_back({t, raw, cam});
     }
@@ -286,6 +325,7 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       t, f.balls, &next_uid_, [this](std::uint64_t uid, const Vec2& vel, double dt) { return decel_for(uid, vel, dt); },
       [&](const BallHypothesis& h, double dt) { return max_dv_for(f.camera, puid_before, h, dt, robots); }, &assoc_);
   if (puid && !tr.find(puid)) puid = 0;
+  update_trails(tr, f.camera);
 
   // Lost: unseen too long and not hidden at a robot.
   if (has_primary_ && ((!attached_ && t - primary_seen_ > p_.lost_after) ||
@@ -293,7 +333,7 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
     has_primary_ = false;
     attached_ = false;
     for (auto& pu : primary_uid_) pu.second = 0;
-    detector_.reset();
+    reset_detector();
     end_kick();
   }
 
@@ -341,6 +381,16 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       }
       if (d < bd) bd = d, pick = &a;
     }
+    // The primary's own hypothesis on this camera took a detection the primary
+    // cannot be at (outside the search radius: a blob after this camera lost the
+    // ball at a seam, while the other cameras follow it): that hypothesis no
+    // longer follows the primary, and must not pull the merged ball there.
+    if (puid && !pick)
+      for (const auto& a : assoc_)
+        if (a.uid == puid) {
+          puid = 0;
+          break;
+        }
   } else {
     // A new primary: the most established hypothesis seen in this frame.
     std::uint32_t best = 0;
@@ -353,8 +403,15 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       has_primary_ = true;
       ++s_.primary_changes;
       for (auto& pu : primary_uid_) pu.second = 0;
-      detector_.reset();
+      reset_detector();
       end_kick();
+      // The detector has not seen this ball yet: its hypothesis' earlier detections
+      // (a ball placed at a kicker and kicked before it became the primary).
+      puid = pick->uid;
+      for (const auto& x : trails_)
+        if (x.uid == pick->uid)
+          for (const auto& d : x.s)
+            if (d.t < t) on_primary(d.camera, d.t, d.pos, robots);
     }
   }
   if (pick) {

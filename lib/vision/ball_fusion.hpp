@@ -37,6 +37,11 @@ struct BallFusionParams {
   double merge_window = 0.05;      // camera hypotheses older than the newest by this are left out [s]
   double switch_after = 0.15;      // primary unseen this long: an established ball elsewhere replaces it [s]
   int switch_updates = 10;         // ... if it has at least this many detections [1]
+  int replay_samples = 16;         // a new primary's newest detections (its own hypothesis') replayed into the
+                                   // kick detector, so a kick just before the switch is still seen [1]
+  int kick_min_history = 2;        // a kick needs this many detections of the ball before its kick time since
+                                   // the detector's history began: with one the velocity before is unknown,
+                                   // a ball first seen already moving is no kick [1]
   double lost_after = 1.0;         // no ball published after this unseen (unless hidden at a robot) [s]
   double occlusion_delay = 0.05;   // unseen this long next to a robot: attached to it [s]
   double contact_margin = 0.04;    // ball-to-hull gap still counted as contact [m]
@@ -98,6 +103,7 @@ struct BallFusionStats {
   std::uint64_t chips = 0;
   std::uint64_t kicks_ended_by_fit = 0;
   std::uint64_t attached = 0;
+  std::uint64_t kicks_without_history = 0;  // detector kicks left out (kick_min_history)
 };
 
 class BallFusion {
@@ -146,6 +152,15 @@ class BallFusion {
   const CameraPositions& cams_;
   std::vector<std::unique_ptr<CameraBallTracker>> trackers_;
   std::vector<BallAssociation> assoc_;
+  // The newest detections of every hypothesis (by uid), oldest first: replayed into
+  // the kick detector when that hypothesis becomes the primary.
+  struct Trail {
+    std::uint64_t uid = 0;
+    std::uint32_t camera = 0;
+    std::vector<KickSample> s;
+  };
+  std::vector<Trail> trails_;
+  void update_trails(const CameraBallTracker& tr, std::uint32_t camera);
   std::uint64_t next_uid_ = 1;
   // Primary ball: the hypothesis uid it follows on each camera (0 = none).
   std::vector<std::pair<std::uint32_t, std::uint64_t>> primary_uid_;
@@ -163,6 +178,9 @@ class BallFusion {
   std::array<KickSample, 8> recent_{};
   std::size_t recent_n_ = 0;
   KickDetector detector_;
+  void reset_detector();
+  // Times of the first kick_min_history detections fed to the detector since its reset.
+  std::vector<double> fed_t_;
   std::optional<Kick> kick_;
   BallFusionStats s_;
 };

@@ -282,3 +282,110 @@ TEST(VisionBallFusion, LongChipStaysAChipForItsWholeFlight) {
     EXPECT_EQ(dropped, 0) << "direction " << dir << " phase " << phase;
   }
 }
+
+// A new scenario: the old ball (resting, the primary) is gone and the new one is
+// placed right at a kicker and kicked 5 frames later. While it rests at the robot
+// it cannot replace the unseen primary (switch_after, not at a robot), and when
+// it does, after the kick, the detector has never seen it rest (seed 21 at
+// 874.18 s, seed 24 at 863.48 s, seed 27 at 681.69 s: the kick missed). The new
+// primary's earlier detections are replayed into the detector: the kick is found
+// at its true time. With replay_samples 0 (as before) it is not.
+TEST(VisionBallFusion, BallKickedBeforeItBecomesThePrimaryIsStillAKick) {
+  for (const bool replay : {true, false}) {
+    for (int c = 0; c < 8; ++c) {  // kick directions, kick phases, rest frames before the kick
+      Fusion fu;
+      if (!replay) fu.p.replay_samples = 0;
+      Rng rng(20 + c);
+      const double dir = -2.5 + 0.7 * c;
+      const Vec2 old_ball(2.0, 1.5), rest(-1.0, -0.7), u(std::cos(dir), std::sin(dir));
+      const int k_new = 60, rest_frames = 2 + c % 4;
+      const double t_k = (k_new + rest_frames) * kDt - 0.002 - 0.001 * (c % 3);
+      fu.robots.push_back(robot(4, rest - 0.1 * u, dir));
+      const FlatBall kicked = FlatBall::kicked(rest, 3.2 * u, fu.model);
+      for (int k = 0; k < 100; ++k) {
+        const double t = k * kDt;
+        const Vec2 b = k < k_new ? old_ball : t < t_k ? rest : kicked.pos_at(t - t_k);
+        fu.frame(0, t, {b + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015))});
+      }
+      BallOutput out;
+      fu.f->state(100 * kDt, fu.robots, &out);
+      if (replay) {
+        EXPECT_EQ(fu.f->stats().kicks, 1u) << "case " << c;
+        ASSERT_TRUE(out.kick.has_value()) << "case " << c;
+        EXPECT_NEAR(out.kick->t_start, t_k, 0.02) << "case " << c;
+        EXPECT_LT((out.balls.front().pos.head<2>() - kicked.pos_at(100 * kDt - t_k)).norm(), 0.05) << "case " << c;
+      } else {
+        EXPECT_EQ(fu.f->stats().kicks, 0u) << "case " << c;
+      }
+    }
+  }
+}
+
+// A new primary whose hypothesis was first seen already moving: its first
+// detection has no velocity before it, so a "kick" between the first two
+// detections is no kick. Seed 24 at 851.34 s (3 mm): a new scenario placed the
+// ball at a robot driving past, which pushed it at 0.25 m/s; with the replay the
+// pair rule fired on the first three detections (0.6 m/s from the noise) and
+// made a false kick. Here: balls first seen moving away from a robot at
+// 0.5-2 m/s, 3 mm noise, their first 8 detections. A kick needs two detections
+// of the ball before it (kick_min_history); without the rule the detector puts
+// kicks between the first two.
+TEST(VisionBallFusion, BallFirstSeenMovingIsNoKickAtItsFirstDetection) {
+  int early_with = 0, early_without = 0, left_out = 0;
+  for (int c = 0; c < 48; ++c) {
+    for (const bool guard : {true, false}) {
+      Fusion fu;
+      if (!guard) fu.p.kick_min_history = 0;
+      Rng rng(40 + c);
+      const double dir = -3.0 + 0.125 * c;
+      const Vec2 u(std::cos(dir), std::sin(dir)), start(0.5, -0.5);
+      fu.robots.push_back(robot(5, start - 0.118 * u, dir));
+      const Vec2 vb = (0.5 + 0.5 * (c % 4)) * u;
+      bool early = false;
+      for (int k = 0; k < 8; ++k) {
+        const double t = k * kDt;
+        fu.frame(0, t, {start + vb * t + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003))});
+        BallOutput out;
+        fu.f->state(t, fu.robots, &out);
+        early = early || (out.kick && out.kick->event.t_kick < kDt);  // before the 2nd detection
+      }
+      (guard ? early_with : early_without) += early;
+      if (guard) left_out += static_cast<int>(fu.f->stats().kicks_without_history);
+    }
+  }
+  EXPECT_EQ(early_with, 0);
+  EXPECT_GT(left_out, 0);
+  EXPECT_GT(early_without, 0);  // the scene does fool the detector without the rule
+}
+
+// A ball rolling at 2.2 m/s far from every robot, seen by cameras 0 and 1; camera
+// 1 loses it (the ball left its view at a seam) and, 0.27 s later, reports a blob
+// 0.44 m from the ball. Its stale hypothesis of the ball takes the blob (within its
+// gate after so long a gap); the primary does not (outside the search radius), but
+// that hypothesis was still the primary's on camera 1, so the merged ball was
+// pulled towards the blob for the next frames (seed 246: rolling errors up to
+// 128 mm, RMSE 3.2 mm). Camera 1's hypothesis stops being the primary's then.
+TEST(VisionBallFusion, BlobTakenByAStaleHypothesisDoesNotPullTheMergedBall) {
+  Fusion fu;
+  Rng rng(70);
+  const Vec2 p0(1.2, -2.0), v0(-0.47, 2.2);
+  const FlatBall truth = FlatBall::rolling(p0, v0, fu.model);
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    const std::uint32_t cam = k % 2;  // two cameras, 6 ms apart
+    const double t = (k / 2) * kDt + cam * 0.006;
+    const Vec2 b = truth.pos_at(t);
+    std::vector<Vec2> d;
+    const double t_lost = 40 * kDt, t_blob = t_lost + 0.27;
+    if (cam == 1 && t > t_lost) {
+      if (std::abs(t - t_blob) < 0.5 * kDt) d.push_back(b + Vec2(0.42, 0.14));  // the blob
+    } else {
+      d.push_back(b + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)));
+    }
+    const auto o = fu.frame(cam, t, d);
+    if (k < 30) continue;
+    ASSERT_TRUE(o.has_value()) << "frame " << k;
+    worst = std::max(worst, (*o - b).norm());
+  }
+  EXPECT_LT(worst, 0.01);
+}
