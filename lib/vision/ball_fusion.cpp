@@ -298,10 +298,15 @@ void BallFusion::on_primary(std::uint32_t cam, double t, const Vec2& raw, const 
   }
   const bool flying = kick_ && kick_->info.chip && kick_->info.trajectory.chip().airborne_at(t - kick_->info.t_start);
   if (!flying) {
-    if (fed_t_.size() < static_cast<std::size_t>(std::max(p_.kick_min_history, 0))) fed_t_.push_back(t);
+    const std::size_t need = static_cast<std::size_t>(std::max({p_.kick_min_history, p_.kick_short_history, 0}));
+    if (fed_t_.size() < need) fed_t_.push_back(t);
     auto ev = detector_.observe(cam, t, raw, robots);
-    if (ev && p_.kick_min_history > 0 &&
-        (fed_t_.size() < static_cast<std::size_t>(p_.kick_min_history) || ev->t_kick < fed_t_.back())) {
+    // Detections fed before the kick time (counted up to `need`).
+    std::size_t before = 0;
+    while (ev && before < fed_t_.size() && fed_t_[before] < ev->t_kick) ++before;
+    if (ev && (before < static_cast<std::size_t>(std::max(p_.kick_min_history, 0)) ||
+               (before < static_cast<std::size_t>(std::max(p_.kick_short_history, 0)) &&
+                ev->vel.norm() < p_.kick_short_min_speed))) {
       ++s_.kicks_without_history;
       ev.reset();
     }
@@ -340,6 +345,7 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
   // The primary has been gone for a while but another established ball is in
   // plain view (away from any robot): the ball was moved (placement, a new
   // scenario) and that is it now.
+  std::uint64_t dropped = 0;  // this camera's primary hypothesis, if the switch below dropped it
   if (has_primary_ && t - primary_seen_ > p_.switch_after) {
     for (const auto& a : assoc_) {
       const BallHypothesis* h = tr.find(a.uid);
@@ -348,6 +354,7 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       for (const auto& r : robots)
         at_robot = at_robot || (r.state.pos - a.raw).norm() < p_.robot_radius + p_.ball_radius + p_.contact_margin;
       if (at_robot) continue;
+      dropped = puid;
       has_primary_ = false;
       attached_ = false;
       for (auto& pu : primary_uid_) pu.second = 0;
@@ -406,10 +413,13 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       reset_detector();
       end_kick();
       // The detector has not seen this ball yet: its hypothesis' earlier detections
-      // (a ball placed at a kicker and kicked before it became the primary).
+      // (a ball placed at a kicker and kicked before it became the primary). Not
+      // when the switch dropped this very hypothesis and took it again (a ball
+      // hidden at a robot, seen again): across that gap the detector's back-tracked
+      // kick time is not reliable yet (seed 26 at 895.93 s: 77 ms early, a false kick).
       puid = pick->uid;
       for (const auto& x : trails_)
-        if (x.uid == pick->uid)
+        if (x.uid == pick->uid && x.uid != dropped)
           for (const auto& d : x.s)
             if (d.t < t) on_primary(d.camera, d.t, d.pos, robots);
     }

@@ -42,6 +42,9 @@ struct BallFusionParams {
   int kick_min_history = 2;        // a kick needs this many detections of the ball before its kick time since
                                    // the detector's history began: with one the velocity before is unknown,
                                    // a ball first seen already moving is no kick [1]
+  int kick_short_history = 4;      // ... and with fewer than this many before it, it must be at least
+  double kick_short_min_speed = 1.0;  // this fast: two or three detections of a resting ball cannot tell a
+                                      // slow launch from noise [1], [m/s]
   double lost_after = 1.0;         // no ball published after this unseen (unless hidden at a robot) [s]
   double occlusion_delay = 0.05;   // unseen this long next to a robot: attached to it [s]
   double contact_margin = 0.04;    // ball-to-hull gap still counted as contact [m]
@@ -179,7 +182,7 @@ class BallFusion {
   std::size_t recent_n_ = 0;
   KickDetector detector_;
   void reset_detector();
-  // Times of the first kick_min_history detections fed to the detector since its reset.
+  // Times of the first max(kick_min_history, kick_short_history) detections fed to the detector since its reset.
   std::vector<double> fed_t_;
   std::optional<Kick> kick_;
   BallFusionStats s_;

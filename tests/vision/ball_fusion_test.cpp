@@ -331,31 +331,36 @@ TEST(VisionBallFusion, BallKickedBeforeItBecomesThePrimaryIsStillAKick) {
 // of the ball before it (kick_min_history); without the rule the detector puts
 // kicks between the first two.
 TEST(VisionBallFusion, BallFirstSeenMovingIsNoKickAtItsFirstDetection) {
-  int early_with = 0, early_without = 0, left_out = 0;
+  int early_with = 0, early_without = 0, left_out = 0, slow_with = 0, slow_without = 0;
   for (int c = 0; c < 48; ++c) {
     for (const bool guard : {true, false}) {
       Fusion fu;
-      if (!guard) fu.p.kick_min_history = 0;
+      if (!guard) fu.p.kick_min_history = fu.p.kick_short_history = 0;
       Rng rng(40 + c);
       const double dir = -3.0 + 0.125 * c;
       const Vec2 u(std::cos(dir), std::sin(dir)), start(0.5, -0.5);
       fu.robots.push_back(robot(5, start - 0.118 * u, dir));
       const Vec2 vb = (0.5 + 0.5 * (c % 4)) * u;
-      bool early = false;
+      bool early = false, slow = false;
       for (int k = 0; k < 8; ++k) {
         const double t = k * kDt;
         fu.frame(0, t, {start + vb * t + Vec2(rng.normal(0, 0.003), rng.normal(0, 0.003))});
         BallOutput out;
         fu.f->state(t, fu.robots, &out);
         early = early || (out.kick && out.kick->event.t_kick < kDt);  // before the 2nd detection
+        // slower than kick_short_min_speed with fewer than kick_short_history detections before it
+        slow = slow || (out.kick && out.kick->event.t_kick < 3 * kDt && out.kick->event.vel.norm() < 1.0);
       }
       (guard ? early_with : early_without) += early;
+      (guard ? slow_with : slow_without) += slow;
       if (guard) left_out += static_cast<int>(fu.f->stats().kicks_without_history);
     }
   }
   EXPECT_EQ(early_with, 0);
   EXPECT_GT(left_out, 0);
   EXPECT_GT(early_without, 0);  // the scene does fool the detector without the rule
+  EXPECT_EQ(slow_with, 0);
+  EXPECT_GT(slow_without, 0);
 }
 
 // A ball rolling at 2.2 m/s far from every robot, seen by cameras 0 and 1; camera
