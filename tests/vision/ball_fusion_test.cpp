@@ -394,3 +394,35 @@ TEST(VisionBallFusion, BlobTakenByAStaleHypothesisDoesNotPullTheMergedBall) {
   }
   EXPECT_LT(worst, 0.01);
 }
+
+// The same rule for a resting ball: camera 1 loses it for 0.3 s every second, then reports a
+// stray blob 0.30-0.45 m away (inside the gate its gap opened, outside the search radius). Without
+// the rule (checked by building this test with it limited to balls faster than 0.5 m/s) the merged
+// ball's RMSE is 10.5 mm; with it 0.8 mm.
+TEST(VisionBallFusion, StrayBlobAfterAGapDoesNotPullARestingBall) {
+  Fusion fu;
+  Rng rng(71);
+  const Vec2 b(1.2, -2.0);
+  double se = 0;
+  int n = 0;
+  for (int k = 0; k < 1200; ++k) {
+    const std::uint32_t cam = k % 2;
+    const double t = (k / 2) * kDt + cam * 0.006;
+    std::vector<Vec2> d;
+    const int phase = (k / 2) % 75;
+    if (cam == 1 && phase < 22) {
+      // hidden from camera 1
+    } else if (cam == 1 && phase == 22) {
+      const double a = rng.uniform(0, 2 * M_PI), r = rng.uniform(0.3, 0.45);
+      d.push_back(b + r * Vec2(std::cos(a), std::sin(a)));
+    } else {
+      d.push_back(b + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)));
+    }
+    const auto o = fu.frame(cam, t, d);
+    if (k < 60) continue;
+    ASSERT_TRUE(o.has_value()) << "frame " << k;
+    se += (*o - b).squaredNorm();
+    ++n;
+  }
+  EXPECT_LT(std::sqrt(se / n), 0.0015);
+}
