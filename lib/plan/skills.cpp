@@ -6,7 +6,18 @@
 
 namespace sslkit::plan {
 
+namespace {
+Vec2 avoid_obstacles(const Vec2& from, const Vec2& to, const std::vector<Obstacle>& obstacles, double clearance,
+                     int depth);
+}
+
 Vec2 avoid_obstacles(const Vec2& from, const Vec2& to, const std::vector<Obstacle>& obstacles, double clearance) {
+  return avoid_obstacles(from, to, obstacles, clearance, 3);
+}
+
+namespace {
+Vec2 avoid_obstacles(const Vec2& from, const Vec2& to, const std::vector<Obstacle>& obstacles, double clearance,
+                     int depth) {
   Vec2 d = to - from;
   double len = d.norm();
   if (len < 1e-6) return to;
@@ -24,13 +35,36 @@ Vec2 avoid_obstacles(const Vec2& from, const Vec2& to, const std::vector<Obstacl
     if (along < best_along) best_along = along, hit = &o;
   }
   if (!hit) return to;
-  Vec2 rel = hit->pos - from;
-  double lateral = rel.dot(n);
-  // Pass on the side the obstacle is not on (to the left when it is dead ahead).
-  double side = lateral > 0 ? -1.0 : 1.0;
-  double c = clearance + hit->radius - 0.09;
-  return hit->pos + n * side * (c + 0.05);
+  const double c = clearance + hit->radius - 0.09;
+  // Robots standing shoulder to shoulder (a wall) are one obstacle: a detour point inside a
+  // neighbour's clearance moves on along the same side until it is clear of all of them. Of the
+  // two sides, the shorter way round (choosing by the first robot's side alone swung the robot
+  // between the two ends of a wall it stood behind, and it never got round).
+  auto detour = [&](double side) {
+    Vec2 via = hit->pos + n * side * (c + 0.05);
+    for (int k = 0; k < 40; ++k) {
+      bool inside = false;
+      for (const auto& o : obstacles) {
+        double co = clearance + o.radius - 0.09;
+        if ((to - o.pos).norm() < co) continue;  // the target's own neighbour: as above
+        if ((via - o.pos).norm() < co) {
+          inside = true;
+          break;
+        }
+      }
+      if (!inside) break;
+      via += n * side * 0.05;
+    }
+    return via;
+  };
+  const Vec2 left = detour(1.0), right = detour(-1.0);
+  auto way = [&](const Vec2& v) { return (v - from).norm() + (to - v).norm(); };
+  // Ties (an obstacle dead ahead): to the left.
+  const Vec2 via = way(right) < way(left) - 1e-9 ? right : left;
+  // The way to the detour point may cross a neighbour too: detour round that first.
+  return depth > 0 ? avoid_obstacles(from, via, obstacles, clearance, depth - 1) : via;
 }
+}  // namespace
 
 namespace {
 double heading_rate(double theta, double heading, const SkillParams& p) {

@@ -38,6 +38,25 @@ TEST(PlanSkills, AvoidObstaclesDetoursOnlyWhenBlocked) {
   EXPECT_EQ(avoid_obstacles({0, 0}, {2, 0}, {}, 0.22), Vec2(2, 0));
 }
 
+// A place kicker that starts behind a defensive wall (seed 21's kick 0 against wall-heavy: three
+// defenders shoulder to shoulder between it and the ball). Detouring round the first one alone put
+// the detour point inside its neighbour's clearance; the kicker swung in front of the wall for the
+// rest of the free kick (a timeout).
+TEST(PlanSkills, MoveToGetsRoundAWallOfRobots) {
+  SkillParams p;
+  std::vector<Obstacle> wall{{{2.37, -0.32}, 0.09}, {{2.41, -0.50}, 0.09}, {{2.40, -0.06}, 0.09}};
+  const Vec2 target(1.55, -0.60);
+  double min_d = 1e9;
+  Robot end = drive(at(2.65, -0.31, kPi), 4.0, [&](const Robot& r) {
+    for (const auto& o : wall) min_d = std::min(min_d, (r.pos - o.pos).norm());
+    return move_to(r, target, kPi, wall, p);
+  });
+  EXPECT_LT((end.pos - target).norm(), 0.05);
+  EXPECT_GT(min_d, 0.18);  // never drove through the wall
+  Vec2 via = avoid_obstacles({2.65, -0.31}, target, wall, 0.22);
+  for (const auto& o : wall) EXPECT_GE((via - o.pos).norm(), 0.22 - 0.09 + o.radius - 1e-9);
+}
+
 TEST(PlanSkills, MoveToReachesTheTargetAroundAnObstacleWithinLimits) {
   SkillParams p;
   p.max_speed = 1.5;  // STOP speed
