@@ -421,7 +421,10 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       for (const auto& x : trails_)
         if (x.uid == pick->uid && x.uid != dropped)
           for (const auto& d : x.s)
-            if (d.t < t) on_primary(d.camera, d.t, d.pos, robots);
+            if (d.t < t) {
+              ++s_.replayed;
+              on_primary(d.camera, d.t, d.pos, robots);
+            }
     }
   }
   if (pick) {

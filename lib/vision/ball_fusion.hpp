@@ -107,6 +107,7 @@ struct BallFusionStats {
   std::uint64_t kicks_ended_by_fit = 0;
   std::uint64_t attached = 0;
   std::uint64_t kicks_without_history = 0;  // detector kicks left out (kick_min_history)
+  std::uint64_t replayed = 0;               // detections replayed into the detector for a new primary
 };
 
 class BallFusion {

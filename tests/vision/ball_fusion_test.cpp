@@ -321,6 +321,35 @@ TEST(VisionBallFusion, BallKickedBeforeItBecomesThePrimaryIsStillAKick) {
   }
 }
 
+// The switch rule drops an unseen primary for an established ball in plain view. When that ball
+// is the primary's own hypothesis, seen again where it was hidden, its trail is not replayed
+// (seed 26 at 895.93 s: across the gap the replayed kick time came out 77 ms early, a false
+// kick). A ball that turns up elsewhere (another hypothesis) is replayed.
+TEST(VisionBallFusion, PrimaryTakenAgainAfterAGapIsNotReplayed) {
+  for (const bool moved : {false, true}) {
+    Fusion fu;
+    Rng rng(72);
+    const Vec2 a(0.8, -0.4), b = moved ? Vec2(-1.2, 0.9) : a;
+    std::uint64_t replayed_before = 0;  // the first primary's own start (its first detections)
+    for (int k = 0; k < 120; ++k) {
+      const double t = k * kDt;
+      if (k == 40) replayed_before = fu.f->stats().replayed;
+      std::vector<Vec2> d;
+      if (k < 40) d.push_back(a + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)));
+      if (k >= 40 && k < 62 && moved) d.push_back(b + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)));
+      if (k >= 62) d.push_back(b + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)));  // unseen 0.29 s before
+      fu.frame(0, t, d);
+    }
+    const auto& st = fu.f->stats();
+    EXPECT_EQ(st.primary_changes, 2u) << (moved ? "moved" : "same");  // the first one, then the switch
+    if (moved)
+      EXPECT_GT(st.replayed, replayed_before);
+    else
+      EXPECT_EQ(st.replayed, replayed_before);
+    EXPECT_EQ(st.kicks, 0u);
+  }
+}
+
 // A new primary whose hypothesis was first seen already moving: its first
 // detection has no velocity before it, so a "kick" between the first two
 // detections is no kick. Seed 24 at 851.34 s (3 mm): a new scenario placed the
