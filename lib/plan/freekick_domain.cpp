@@ -111,7 +111,7 @@ void FreeKickDomain::prepare(const FkState& s0, int goalie, const std::vector<in
     const Routine& r = book_.routines[k];
     // An explicit list (the holder's follow-up within the running routine) is not filtered by
     // zone: the ball has moved since the restart.
-    if ((opt_.match_zone && !only && r.zone != zone) || !opp_.allowed(r)) continue;
+    if ((opt_.match_zone && !only && r.zone != zone) || !(only ? opp_.allowed(r) : opp_.allowed(r, zone))) continue;
     if (only && std::find(only->begin(), only->end(), static_cast<int>(k)) == only->end()) continue;
     RoutineContext c;
     c.routine = static_cast<int>(k);

@@ -55,6 +55,15 @@ bool OpponentConfig::allowed(const Routine& r) const {
   return false;
 }
 
+bool OpponentConfig::allowed(const Routine& r, Zone zone) const {
+  if (!allowed(r)) return false;
+  auto it = zone_routines.find(zone);
+  if (it == zone_routines.end()) return true;
+  for (const auto& a : it->second)
+    if (matches(a, r)) return true;
+  return false;
+}
+
 namespace {
 using nlohmann::json;
 std::vector<std::string> strings(const json& j, const std::string& where) {
@@ -77,7 +86,7 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
   OpponentConfig c;
   if (!j.is_object()) throw DataError("expected an object", where);
   for (auto it = j.begin(); it != j.end(); ++it) {
-    static const char* keys[] = {"name", "description", "initial_action", "allow", "deny", "defense", "model", "race", "rewards"};
+    static const char* keys[] = {"name", "description", "initial_action", "allow", "deny", "zone_routines", "defense", "model", "race", "rewards"};
     bool ok = false;
     for (const char* k : keys) ok |= it.key() == k;
     if (!ok) throw DataError("unknown field '" + it.key() + "'", where);
@@ -104,6 +113,23 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
   }
   if (j.contains("allow")) c.allow = strings(j["allow"], where + ": allow");
   if (j.contains("deny")) c.deny = strings(j["deny"], where + ": deny");
+  if (j.contains("zone_routines")) {
+    const json& z = j["zone_routines"];
+    std::string w = where + ": zone_routines";
+    if (!z.is_object()) throw DataError("expected an object {\"ZONE\": [routine patterns]}", w);
+    for (auto it = z.begin(); it != z.end(); ++it) {
+      bool found = false;
+      for (Zone x : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf})
+        if (it.key() == zone_name(x)) {
+          found = true;
+          std::vector<std::string> v = strings(it.value(), w + "." + it.key());
+          // An empty list would leave the zone without any routine (no legal free kick).
+          if (v.empty()) throw DataError("expected at least one routine pattern", w + "." + it.key());
+          c.zone_routines[x] = std::move(v);
+        }
+      if (!found) throw DataError("unknown zone '" + it.key() + "' (corner, side, central, own-half)", w);
+    }
+  }
   if (j.contains("defense")) c.defense = DefenseSetup::from_json(j["defense"], where + ": defense");
   if (j.contains("model")) {
     const json& m = j["model"];

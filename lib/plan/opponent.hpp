@@ -3,6 +3,7 @@
 // the SRC "initial action" that forces the place kicker's first action (the paper's Table 4
 // change), allow/deny lists of routines, our defence set-up at THEIR free kicks, the model of
 // how THEY react at ours, and the planner's reward weights.
+#include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
@@ -45,6 +46,12 @@ struct OpponentConfig {
   InitialAction initial;
   std::vector<std::string> allow;  // patterns: routine name with '*' wildcards or "zone:ZONE"; empty = all
   std::vector<std::string> deny;
+  // Per free-kick zone (classify_zone of the ball at the command), the routines this opponent
+  // is played with there (JSON "zone_routines": {"corner": [patterns], ...}; same patterns as
+  // allow). A zone without an entry keeps allow/deny alone. Written by `ssl-evaluate
+  // learn-routines`: which routine works from where is an offline finding per opponent, like
+  // the initial action; the search still plays the chosen routine's actions.
+  std::map<Zone, std::vector<std::string>> zone_routines;
   DefenseSetup defense;            // OUR set-up when THEY take a free kick
   MotionLimits model = MotionLimits::opponent();  // how THEIR robots move after our kick (races)
   // Who of THEM runs for the ball after our kick (JSON "race": {"chase": "ball|receiver|hold"
@@ -53,6 +60,8 @@ struct OpponentConfig {
   Rewards rewards;
 
   bool allowed(const Routine& r) const;
+  // allowed(r) and, when zone_routines has an entry for `zone`, one of its patterns matches.
+  bool allowed(const Routine& r, Zone zone) const;
   static OpponentConfig from_json(const nlohmann::json& j, const std::string& where);
   static OpponentConfig load(const std::string& path);
 };

@@ -378,6 +378,54 @@ TEST(PlanOpponent, AllowDenyListsFilterRoutines) {
   }
 }
 
+TEST(PlanOpponent, ZoneRoutinesRestrictTheChoiceInTheirZoneOnly) {
+  Env su("div-b");
+  su.opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"deny": ["side-direct-shot"],
+      "zone_routines": {"corner": ["side-*", "corner-short"], "central": ["central-decoy-shot"]}})"), "test");
+  FkState s = corner_state(su.rules.field);
+  ASSERT_EQ(classify_zone(s.ball, su.rules.field), Zone::kCorner);
+  FreeKickDomain dom(su.book, su.opp, su.rules);
+  dom.prepare(s, 0);
+  std::vector<std::string> names;
+  for (const auto& c : dom.contexts()) names.push_back(su.book.routines[static_cast<std::size_t>(c.routine)].name);
+  // The zone's patterns (side-* is not of the corner zone: match_zone still applies).
+  EXPECT_EQ(names, (std::vector<std::string>{"corner-short"}));
+  // With match_zone off (ssl-evaluate) the patterns reach across zones; deny still wins.
+  FreeKickDomain all(su.book, su.opp, su.rules, [] {
+    SearchOptions o;
+    o.match_zone = false;
+    return o;
+  }());
+  all.prepare(s, 0);
+  std::vector<std::string> wide;
+  for (const auto& c : all.contexts()) wide.push_back(su.book.routines[static_cast<std::size_t>(c.routine)].name);
+  EXPECT_GT(wide.size(), 5u);
+  for (const auto& n : wide) {
+    EXPECT_TRUE(n == "corner-short" || n.rfind("side-", 0) == 0) << n;
+    EXPECT_NE(n, "side-direct-shot");
+  }
+  // A zone without an entry (side) keeps every routine allow/deny leave.
+  const Routine& r = su.book.routines[static_cast<std::size_t>(su.book.find("corner-near-post"))];
+  EXPECT_FALSE(su.opp.allowed(r, Zone::kCorner));
+  EXPECT_TRUE(su.opp.allowed(r, Zone::kSide));
+  EXPECT_FALSE(su.opp.allowed(r, Zone::kCentral));
+  // The planner's decision from the corner is one of them.
+  FreeKickPlanner pl(su.book, su.opp, su.rules, quick());
+  Decision d = pl.decide(s, 0);
+  ASSERT_TRUE(d.valid);
+  EXPECT_NE(std::find(names.begin(), names.end(), d.routine_name), names.end()) << d.routine_name;
+  // Bad input names the field.
+  for (const char* bad : {R"({"zone_routines": {"penalty": ["x"]}})", R"({"zone_routines": {"corner": []}})",
+                          R"({"zone_routines": {"corner": "x"}})", R"({"zone_routines": ["corner"]})"}) {
+    try {
+      OpponentConfig::from_json(nlohmann::json::parse(bad), "opp.json");
+      FAIL() << bad;
+    } catch (const DataError& e) {
+      EXPECT_NE(e.message().find("opp.json: zone_routines"), std::string::npos) << e.message();
+    }
+  }
+}
+
 TEST(PlanFreeKick, AnytimeBudgetGivesAValidDecision) {
   Env su("div-b");
   PlannerOptions o = quick();
