@@ -8,7 +8,7 @@ add_custom_command(OUTPUT ${SSLKIT_BUILTIN_MODELS_CPP}
   COMMENT "Embedding the built-in defence models")
 
 sslkit_module(eval
-  SOURCES stats.cpp report.cpp restarts.cpp runner.cpp outputs.cpp defense_model.cpp model_defender.cpp kick_sim.cpp batch.cpp fit.cpp record.cpp planner_attacker.cpp full_chain.cpp initial_learn.cpp
+  SOURCES stats.cpp report.cpp restarts.cpp runner.cpp outputs.cpp defense_model.cpp model_defender.cpp kick_sim.cpp batch.cpp fit.cpp record.cpp planner_attacker.cpp full_chain.cpp learn_common.cpp initial_learn.cpp routine_learn.cpp
           ${SSLKIT_BUILTIN_MODELS_CPP}
   DEPS sslkit_core sslkit_geom sslkit_io sslkit_logcut sslkit_plan sslkit_sim sslkit_vision sslkit_radio nlohmann_json::nlohmann_json Threads::Threads)
 # Default routine book (data/routines/routines.json) for the planner policies.

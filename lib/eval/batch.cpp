@@ -30,8 +30,8 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
   }
   std::set<std::string> names;
   for (const auto& opp : c.opponents) names.insert(opp.name);
-  std::map<std::string, plan::InitialAction> given;
-  std::optional<plan::InitialAction> fallback;
+  std::map<std::string, plan::OpponentConfig> given;
+  std::optional<plan::OpponentConfig> fallback;
   for (const auto& item : o.initial_actions) {
     std::string target, path = item;
     if (auto eq = item.find('='); eq != std::string::npos) target = item.substr(0, eq), path = item.substr(eq + 1);
@@ -46,24 +46,34 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
     } else if (target != "*" && !names.count(target)) {
       throw UsageError("no opponent model named '" + target + "'", "--initial-action " + item);
     }
-    if (!oc.initial.forced()) warn("no initial action in the file: planner+initial plays as planner here", path);
+    if (!oc.initial.forced() && oc.zone_routines.empty())
+      warn("no initial action and no zone_routines in the file: planner+initial plays as planner here", path);
     if (target == "*") {
       if (fallback) throw UsageError("*=FILE given twice", "--initial-action");
-      fallback = oc.initial;
-    } else if (!given.emplace(target, oc.initial).second) {
+      fallback = oc;
+    } else if (!given.emplace(target, oc).second) {
       throw UsageError("two initial actions for opponent '" + target + "'", "--initial-action");
     }
   }
-  nlohmann::json j = nlohmann::json::object();
+  nlohmann::json j = nlohmann::json::object(), zr = nlohmann::json::object();
   for (const auto& opp : c.opponents) {
     auto it = given.find(opp.name);
-    std::optional<plan::InitialAction> a = it != given.end() ? std::optional(it->second) : fallback;
-    if (!a || !a->forced()) continue;
-    nlohmann::json e = {{"type", plan::action_type_name(a->type)}};
-    if (!a->role.empty()) e["role"] = a->role;
-    j[opp.name] = e;
+    std::optional<plan::OpponentConfig> oc = it != given.end() ? std::optional(it->second) : fallback;
+    if (!oc) continue;
+    if (oc->initial.forced()) {
+      nlohmann::json e = {{"type", plan::action_type_name(oc->initial.type)}};
+      if (!oc->initial.role.empty()) e["role"] = oc->initial.role;
+      j[opp.name] = e;
+    }
+    if (!oc->zone_routines.empty()) {
+      nlohmann::json z = nlohmann::json::object();
+      for (const auto& [zone, pats] : oc->zone_routines) z[plan::zone_name(zone)] = pats;
+      zr[opp.name] = z;
+    }
   }
   c.extra["initial_actions"] = j;
+  // Only when a file has them: reports of initial-action-only batches keep their old form.
+  if (!zr.empty()) c.extra["zone_routines"] = zr;
   if (!has_policy) {
     Policy p;
     p.kind = Policy::Kind::kPlannerInitial;

@@ -17,7 +17,8 @@ struct BatchOptions {
   std::uint32_t kicks = 200;
   std::string policies = "primitive,planner";
   // --initial-action [OPPONENT=]FILE...: per-opponent configurations (data/opponents/*.json,
-  // the format ssl-plan-freekick --opponent reads); only their initial_action is used, by the
+  // the format ssl-plan-freekick --opponent reads); only their initial_action and zone_routines
+  // (learn-routines) are used, by the
   // policy planner+initial (added to the policies when missing). FILE alone applies to the
   // opponent model of the file's "name"; OPPONENT=FILE to that model; *=FILE to every model
   // without its own.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,13 +9,12 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <thread>
 
 #include "core/diag.hpp"
 #include "core/error.hpp"
-#include "core/progress.hpp"
 #include "core/rng.hpp"
 #include "eval/kick_sim.hpp"
+#include "eval/learn_common.hpp"
 #include "eval/report.hpp"
 
 namespace sslkit::eval {
@@ -24,6 +22,10 @@ namespace sslkit::eval {
 namespace {
 
 using nlohmann::json;
+using learn::pct;
+using learn::pval;
+using learn::rate_text;
+using learn::signed_points;
 
 // Written at the start of every learned file's description: marks files this learner may
 // replace or remove (write_learned never deletes anything else).
@@ -45,93 +47,17 @@ json action_json(const plan::InitialAction& a) {
   return e;
 }
 
-std::string pct(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", 100 * x);
-  return b;
-}
-
-std::string pval(double p) {
-  char b[32];
-  if (p < 1e-4)
-    std::snprintf(b, sizeof b, "%.1e", p);
-  else
-    std::snprintf(b, sizeof b, "%.4f", p);
-  return b;
-}
-
-// "20.0 % [15.0, 26.1] (40/200)"
-std::string rate_text(const OutcomeCounts& c) {
-  Interval w = c.goal_interval();
-  return pct(c.rate()) + " % [" + pct(w.lo) + ", " + pct(w.hi) + "] (" + std::to_string(c.goals()) + "/" +
-         std::to_string(c.total()) + ")";
-}
-
-// Counts the kicks every simulator of the learner has played (for one progress bar over all
-// batches; the runner's own bar would restart with each batch).
-class CountingSimulator : public KickSimulator {
- public:
-  CountingSimulator(std::unique_ptr<KickSimulator> inner, std::atomic<std::uint64_t>* count)
-      : inner_(std::move(inner)), count_(count) {}
-  KickResult play(const KickSetup& k) override {
-    KickResult r = inner_->play(k);
-    count_->fetch_add(1, std::memory_order_relaxed);
-    return r;
-  }
-
- private:
-  std::unique_ptr<KickSimulator> inner_;
-  std::atomic<std::uint64_t>* count_;
-};
-
-// Draws the learner's progress from a helper thread while the batches run; joins on scope exit
-// (also when a batch throws).
-class ProgressMonitor {
- public:
-  ProgressMonitor(bool on, std::uint64_t total, const std::atomic<std::uint64_t>* count, const std::string& label) {
-    if (!on) return;
-    progress_.emplace(label, total, "kicks");
-    thread_ = std::thread([this, count] {
-      while (!stop_.load()) {
-        progress_->update(count->load());
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      }
-      progress_->update(count->load());
-    });
-  }
-  ~ProgressMonitor() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-  }
-  ProgressMonitor(const ProgressMonitor&) = delete;
-  ProgressMonitor& operator=(const ProgressMonitor&) = delete;
-
- private:
-  std::optional<Progress> progress_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
 // Paired comparison of a candidate's cell with the planner's (same kick indices, same seeds).
 CandidateResult compare(const plan::InitialAction& a, const Cell& planner, const Cell& cand) {
-  if (cand.kicks.size() != planner.kicks.size()) throw Error("internal: unpaired cell for " + planner.opponent);
   CandidateResult c;
   c.action = a;
   c.counts = cand.counts();
-  for (std::size_t i = 0; i < cand.kicks.size(); ++i) {
-    if (cand.kicks[i].index != planner.kicks[i].index) throw Error("internal: unpaired kicks for " + planner.opponent);
-    bool g1 = cand.kicks[i].outcome == Outcome::kGoal, g0 = planner.kicks[i].outcome == Outcome::kGoal;
-    c.wins += g1 && !g0;
-    c.losses += g0 && !g1;
-  }
+  learn::Paired p = learn::paired(planner, cand);
+  c.wins = p.wins;
+  c.losses = p.losses;
   c.p = mcnemar_one_sided(c.wins, c.losses);
   c.p_adjusted = c.p;
   return c;
-}
-
-std::string signed_points(double gain) {
-  std::string s = gain >= 0 ? "+" : "";
-  return s += pct(gain);
 }
 
 }  // namespace
@@ -240,17 +166,14 @@ LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& m
   if (!make) make = [bo](const BatchConfig& c) { return make_kick_simulator(c, make_kick_settings(bo, c)); };
 
   std::atomic<std::uint64_t> played{0};
-  auto counted = [&](const BatchConfig& c) -> SimulatorFactory {
-    SimulatorFactory inner = make(c);
-    return [inner, &played] { return std::unique_ptr<KickSimulator>(new CountingSimulator(inner(), &played)); };
-  };
+  auto counted = [&](const BatchConfig& c) { return learn::counted(make(c), &played); };
   RunOptions ro;
   ro.threads = bo.threads;
   ro.progress = false;  // one bar over all batches (below)
   const std::uint64_t total = std::uint64_t{base.kicks} * base.opponents.size() * (1 + cands.size());
   std::vector<Report> reps;
   {
-    ProgressMonitor monitor(bo.progress, total, &played, "learn-initial screen");
+    learn::ProgressMonitor monitor(bo.progress, total, &played, "learn-initial screen");
     reps.push_back(run_batch(base, counted(base), ro));
     for (const auto& a : cands) {
       // Every opponent gets this candidate; planner+initial shares the planner's kick seeds.
@@ -330,7 +253,7 @@ LearnResult learn_initial_actions(const LearnOptions& o, const SimulatorMaker& m
       played = 0;
       Report rep;
       {
-        ProgressMonitor monitor(bo.progress, std::uint64_t{confirm_kicks} * cc.opponents.size() * 2, &played,
+        learn::ProgressMonitor monitor(bo.progress, std::uint64_t{confirm_kicks} * cc.opponents.size() * 2, &played,
                                 "confirm");
         rep = run_batch(cc, counted(cc), ro);
       }
@@ -382,16 +305,7 @@ std::uint64_t confirm_seed(std::uint64_t training_seed) {
   return Rng::derive(training_seed, name_key("learn-initial confirmation")).next();
 }
 
-std::string learned_file_name(const std::string& opponent) {
-  std::string s;
-  for (char ch : opponent) {
-    bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' ||
-              ch == '_' || ch == '.';
-    s += ok ? ch : '_';
-  }
-  if (s.empty() || s[0] == '.') s = "_" + s;
-  return s + ".json";
-}
+std::string learned_file_name(const std::string& opponent) { return learn::file_name(opponent); }
 
 std::string learned_file_text(const LearnResult& r, const OpponentLearnResult& o) {
   if (!o.chosen || o.best < 0) throw Error("internal: no chosen action for " + o.opponent);
@@ -425,36 +339,9 @@ std::string learned_file_text(const LearnResult& r, const OpponentLearnResult& o
 }
 
 void write_learned(LearnResult& r, const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw Error("cannot create the output directory: " + ec.message(), dir);
-  for (auto& o : r.opponents) {
-    const std::string path = (fs::path(dir) / learned_file_name(o.opponent)).string();
-    if (o.chosen) {
-      write_text_atomic(path, learned_file_text(r, o));
-      o.file = path;
-      continue;
-    }
-    if (!fs::exists(path, ec)) continue;
-    // A file of ours from an earlier run would still force its action: remove it. Any other
-    // file is the user's.
-    bool ours = false;
-    try {
-      std::ifstream in(path);
-      json j = json::parse(in);
-      ours = j.is_object() && j.value("description", std::string()).rfind(kLearnedMark, 0) == 0;
-    } catch (const std::exception&) {
-      ours = false;
-    }
-    if (ours) {
-      fs::remove(path, ec);
-      if (ec) throw Error("cannot remove the stale learned file: " + ec.message(), path);
-      note("removed " + path + " (learned earlier; no gap now)");
-    } else {
-      warn("left in place although no gap was found for '" + o.opponent + "' (not written by learn-initial)", path);
-    }
-  }
+  for (auto& o : r.opponents)
+    o.file = learn::write_or_remove(dir, o.opponent, o.chosen ? std::optional(learned_file_text(r, o)) : std::nullopt,
+                                    kLearnedMark, "learn-initial");
 }
 
 std::string format_learn_table(const LearnResult& r) {

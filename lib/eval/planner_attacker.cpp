@@ -54,9 +54,15 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     for (const auto& [name, a] : cfg.extra["initial_actions"].items())
       (*initial)[name] =
           plan::OpponentConfig::from_json(nlohmann::json{{"initial_action", a}}, "initial action of " + name).initial;
+  // ... and their per-zone routine lists (learn-routines), parsed by lib/plan too.
+  auto zone_routines = std::make_shared<std::map<std::string, std::map<plan::Zone, std::vector<std::string>>>>();
+  if (cfg.extra.contains("zone_routines"))
+    for (const auto& [name, z] : cfg.extra["zone_routines"].items())
+      (*zone_routines)[name] =
+          plan::OpponentConfig::from_json(nlohmann::json{{"zone_routines", z}}, "zone routines of " + name).zone_routines;
   const RuleSet rules = cfg.rules;
   const bool full_chain = cfg.mode == "full";
-  return [book, rules, initial, full_chain](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
+  return [book, rules, initial, zone_routines, full_chain](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
     plan::OpponentConfig opp;
     opp.name = k.opponent->name;
     if (k.policy->kind == Policy::Kind::kFixed) {
@@ -73,6 +79,8 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     } else if (k.policy->kind == Policy::Kind::kPlannerInitial) {
       auto it = initial->find(k.opponent->name);
       if (it != initial->end()) opp.initial = it->second;
+      auto zt = zone_routines->find(k.opponent->name);
+      if (zt != zone_routines->end()) opp.zone_routines = zt->second;
     }
     plan::ControllerOptions co;
     co.team = BLUE;

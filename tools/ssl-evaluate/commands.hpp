@@ -21,6 +21,7 @@ Command add_fit(CLI::App& parent);       // defence models from logs (evaluation
 Command add_run(CLI::App& parent);       // batch free-kick evaluation (evaluation issue)
 Command add_merge(CLI::App& parent);     // merge --shard reports (evaluation issue)
 Command add_learn_initial(CLI::App& parent);  // per-opponent initial actions (evaluation issue)
+Command add_learn_routines(CLI::App& parent);  // per-opponent routine per zone (evaluation issue)
 
 // The batch options run and learn-initial share (batch_options.cpp): --opponents, --rules,
 // --restarts, --routines, --fast, --threads, --progress/--no-progress.

@@ -10,7 +10,8 @@ constexpr const char* kExamples =
     "  ssl-evaluate serve --realtime\n"
     "  ssl-evaluate vision world.jsonl kick.truth.jsonl\n"
     "  ssl-evaluate run --kicks 200 --seed 7 --json report.json\n"
-    "  ssl-evaluate learn-initial --fast --kicks 200 --seed 1 -o learned/\n";
+    "  ssl-evaluate learn-initial --fast --kicks 200 --seed 1 -o learned/\n"
+    "  ssl-evaluate learn-routines --fast --kicks 200 --seed 4 -o learned/\n";
 }
 
 int main(int argc, char** argv) {
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<Command> commands = {add_generate(app), add_serve(app), add_vision(app),
                                    add_fit(app),      add_run(app),   add_merge(app),
-                                   add_learn_initial(app)};
+                                   add_learn_initial(app), add_learn_routines(app)};
   return tool.run([&] {
     for (auto& c : commands)
       if (c.app->parsed()) return c.run();

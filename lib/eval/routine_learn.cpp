@@ -1,0 +1,338 @@
+#include "eval/routine_learn.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "eval/kick_sim.hpp"
+#include "eval/learn_common.hpp"
+#include "eval/report.hpp"
+
+namespace sslkit::eval {
+
+namespace {
+
+using nlohmann::json;
+using learn::pct;
+using learn::pval;
+using learn::rate_text;
+using learn::signed_points;
+
+// Written at the start of every learned file's description: marks files this learner may
+// replace or remove.
+constexpr const char* kMark = "Learned by ssl-evaluate learn-routines";
+constexpr plan::Zone kZones[] = {plan::Zone::kCorner, plan::Zone::kSide, plan::Zone::kCentral, plan::Zone::kOwnHalf};
+
+std::string default_book_path() { return std::string(SSLKIT_DATA_DIR) + "/routines/routines.json"; }
+
+OutcomeCounts counts_where(const Cell& c, const std::vector<plan::Zone>& zone_of, plan::Zone z) {
+  OutcomeCounts n;
+  for (std::size_t i = 0; i < c.kicks.size(); ++i)
+    if (zone_of[i] == z) n.add(c.kicks[i].outcome);
+  return n;
+}
+
+Policy fixed(const std::string& routine) {
+  Policy p;
+  p.kind = Policy::Kind::kFixed;
+  p.routine = routine;
+  return p;
+}
+
+json zone_table_json(const RoutineLearnOpponent& o) {
+  json z = json::object();
+  for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
+  return z;
+}
+
+}  // namespace
+
+std::uint64_t routine_confirm_seed(std::uint64_t training_seed) {
+  return Rng::derive(training_seed, name_key("learn-routines confirmation")).next();
+}
+
+std::vector<ZoneRoutines> choose_zone_routines(const std::vector<std::string>& candidates,
+                                               const std::vector<const Cell*>& cells, const Cell& planner,
+                                               const std::vector<plan::Zone>& zone_of,
+                                               const std::vector<std::map<plan::Zone, double>>& pooled,
+                                               double prior_kicks, unsigned top) {
+  if (cells.size() != candidates.size() || pooled.size() != candidates.size())
+    throw Error("internal: one cell and one pooled rate per candidate expected");
+  if (zone_of.size() != planner.kicks.size()) throw Error("internal: one zone per kick expected");
+  for (const Cell* c : cells)
+    if (c->kicks.size() != zone_of.size()) throw Error("internal: unpaired cell " + c->policy);
+  std::vector<ZoneRoutines> out;
+  for (plan::Zone z : kZones) {
+    ZoneRoutines zr;
+    zr.zone = z;
+    zr.kicks = static_cast<std::uint64_t>(std::count(zone_of.begin(), zone_of.end(), z));
+    if (zr.kicks == 0) continue;  // no evidence: the planner keeps its own choice there
+    zr.planner = counts_where(planner, zone_of, z);
+    std::vector<OutcomeCounts> in(cells.size());
+    std::vector<double> score(cells.size()), prior(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      in[k] = counts_where(*cells[k], zone_of, z);
+      auto it = pooled[k].find(z);
+      prior[k] = it == pooled[k].end() ? 0.0 : it->second;
+      score[k] = (static_cast<double>(in[k].goals()) + prior_kicks * prior[k]) /
+                 (static_cast<double>(zr.kicks) + prior_kicks);
+    }
+    std::vector<std::size_t> order(cells.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (score[a] != score[b]) return score[a] > score[b];
+      return prior[a] > prior[b];
+    });
+    for (std::size_t i = 0; i < std::min<std::size_t>(top, order.size()); ++i) {
+      zr.routines.push_back(candidates[order[i]]);
+      zr.counts.push_back(in[order[i]]);
+      zr.scores.push_back(score[order[i]]);
+    }
+    out.push_back(std::move(zr));
+  }
+  return out;
+}
+
+RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const SimulatorMaker& make_in) {
+  if (!(o.alpha > 0 && o.alpha < 1)) throw UsageError("--alpha must be in (0, 1)", "--alpha");
+  if (!(o.min_gain >= 0 && o.min_gain < 1)) throw UsageError("--min-gain must be in [0, 1)", "--min-gain");
+  if (!(o.prior_kicks >= 0 && o.prior_kicks <= 1e6)) throw UsageError("--prior-kicks must be in [0, 1e6]", "--prior-kicks");
+  if (o.top < 1) throw UsageError("--top must be at least 1", "--top");
+  BatchOptions bo = o.batch;
+  bo.policies = "planner";
+  bo.initial_actions.clear();
+  bo.shard.clear();
+  BatchConfig base = make_batch_config(bo);
+
+  const std::string book_path = bo.routines.empty() ? default_book_path() : bo.routines;
+  const plan::RoutineBook book = plan::RoutineBook::load(book_path, base.rules);
+  RoutineLearnResult res;
+  if (o.candidates.empty()) {
+    for (const auto& r : book.routines) res.candidates.push_back(r.name);
+  } else {
+    std::set<std::string> seen;
+    for (const auto& c : o.candidates) {
+      if (book.find(c) < 0) throw UsageError("no routine '" + c + "' in the routine book", "--candidates");
+      if (!seen.insert(c).second) throw UsageError("routine '" + c + "' given twice", "--candidates");
+      res.candidates.push_back(c);
+    }
+  }
+  if (res.candidates.empty()) throw UsageError("no candidate routines", "--candidates");
+
+  SimulatorMaker make = make_in;
+  if (!make) make = [bo](const BatchConfig& c) { return make_kick_simulator(c, make_kick_settings(bo, c)); };
+  std::atomic<std::uint64_t> played{0};
+  RunOptions ro;
+  ro.threads = bo.threads;
+  ro.progress = false;  // one bar over the whole screen (below)
+
+  // Screen: the planner and every candidate on the same kicks (one batch: the runner pairs them).
+  BatchConfig sc = base;
+  for (const auto& c : res.candidates) sc.policies.push_back(fixed(c));
+  Report& screen = res.screen;
+  {
+    learn::ProgressMonitor monitor(bo.progress, std::uint64_t{sc.kicks} * sc.opponents.size() * sc.policies.size(),
+                                   &played, "learn-routines screen");
+    screen = run_batch(sc, learn::counted(make(sc), &played), ro);
+  }
+
+  const std::uint32_t confirm_kicks = o.confirm_kicks.value_or(base.kicks);
+  res.config = base.to_json();
+  res.config["learner"] = {{"candidates", res.candidates},
+                           {"prior_kicks", o.prior_kicks},
+                           {"top", o.top},
+                           {"alpha", o.alpha},
+                           {"min_gain", o.min_gain},
+                           {"confirm_kicks", confirm_kicks},
+                           {"confirm_seed", routine_confirm_seed(base.seed)}};
+  // Each opponent's kick zones, and every candidate's rate per zone pooled over the opponents.
+  std::vector<std::vector<plan::Zone>> zones_of(base.opponents.size());
+  std::vector<std::map<plan::Zone, std::pair<std::uint64_t, std::uint64_t>>> pooled_n(res.candidates.size());
+  for (std::size_t oi = 0; oi < base.opponents.size(); ++oi) {
+    const Cell* pc = screen.find(base.opponents[oi].name, "planner");
+    if (!pc) throw Error("internal: no planner cell for " + base.opponents[oi].name);
+    for (const auto& k : pc->kicks) zones_of[oi].push_back(plan::classify_zone(k.restart, base.rules.field));
+    for (std::size_t c = 0; c < res.candidates.size(); ++c) {
+      const Cell* cc = screen.find(base.opponents[oi].name, "fixed:" + res.candidates[c]);
+      if (!cc || cc->kicks.size() != zones_of[oi].size())
+        throw Error("internal: no cell fixed:" + res.candidates[c] + " for " + base.opponents[oi].name);
+      for (std::size_t i = 0; i < cc->kicks.size(); ++i) {
+        auto& n = pooled_n[c][zones_of[oi][i]];
+        n.first += cc->kicks[i].outcome == Outcome::kGoal;
+        ++n.second;
+      }
+    }
+  }
+  std::vector<std::map<plan::Zone, double>> pooled(res.candidates.size());
+  for (std::size_t c = 0; c < res.candidates.size(); ++c)
+    for (const auto& [z, n] : pooled_n[c]) pooled[c][z] = static_cast<double>(n.first) / static_cast<double>(n.second);
+
+  for (std::size_t oi = 0; oi < base.opponents.size(); ++oi) {
+    const auto& opp = base.opponents[oi];
+    RoutineLearnOpponent r;
+    r.opponent = opp.name;
+    const Cell* pc = screen.find(opp.name, "planner");
+    r.planner = pc->counts();
+    std::vector<const Cell*> cells;
+    for (const auto& c : res.candidates) {
+      cells.push_back(screen.find(opp.name, "fixed:" + c));
+      r.routines.push_back(cells.back()->counts());
+    }
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < cells.size(); ++k)
+      if (r.routines[k].goals() > r.routines[best].goals()) best = k;
+    r.best_fixed = res.candidates[best];
+    r.zones = choose_zone_routines(res.candidates, cells, *pc, zones_of[oi], pooled, o.prior_kicks, o.top);
+    for (const auto& zr : r.zones) r.table_screen += zr.counts.front();
+    res.opponents.push_back(std::move(r));
+  }
+
+  if (confirm_kicks > 0) {
+    BatchConfig cc = base;
+    cc.seed = routine_confirm_seed(base.seed);
+    cc.kicks = confirm_kicks;
+    Policy pi;
+    pi.kind = Policy::Kind::kPlannerInitial;
+    cc.policies.push_back(pi);
+    std::set<std::string> fixed_names;
+    json zr = json::object();
+    for (const auto& r : res.opponents) {
+      fixed_names.insert(r.best_fixed);
+      zr[r.opponent] = zone_table_json(r);
+    }
+    for (const auto& n : fixed_names) cc.policies.push_back(fixed(n));
+    cc.extra["initial_actions"] = json::object();
+    cc.extra["zone_routines"] = zr;
+    played = 0;
+    Report rep;
+    {
+      learn::ProgressMonitor monitor(bo.progress, std::uint64_t{confirm_kicks} * cc.opponents.size() * cc.policies.size(),
+                                     &played, "confirm");
+      rep = run_batch(cc, learn::counted(make(cc), &played), ro);
+    }
+    for (auto& r : res.opponents) {
+      const Cell* c0 = rep.find(r.opponent, "planner");
+      const Cell* c1 = rep.find(r.opponent, "planner+initial");
+      const Cell* cf = rep.find(r.opponent, "fixed:" + r.best_fixed);
+      if (!c0 || !c1 || !cf) throw Error("internal: missing confirmation cell for " + r.opponent);
+      r.confirmed = true;
+      r.confirm_planner = c0->counts();
+      r.confirm_table = c1->counts();
+      r.confirm_fixed = cf->counts();
+      learn::Paired p = learn::paired(*c0, *c1), pf = learn::paired(*cf, *c1);
+      r.wins = p.wins, r.losses = p.losses;
+      r.wins_fixed = pf.wins, r.losses_fixed = pf.losses;
+      r.p = mcnemar_one_sided(r.wins, r.losses);
+    }
+  }
+
+  for (auto& r : res.opponents) {
+    if (!r.confirmed) {
+      r.reason = "not confirmed (--confirm-kicks 0): the screen's winners are optimistic, nothing written";
+      continue;
+    }
+    const double gain = r.confirm_table.rate() - r.confirm_planner.rate();
+    const double gain_fixed = r.confirm_table.rate() - r.confirm_fixed.rate();
+    const std::string what = "table " + signed_points(gain) + " points over the planner (p = " + pval(r.p) + "), " +
+                             signed_points(gain_fixed) + " over fixed:" + r.best_fixed + " on " +
+                             std::to_string(r.confirm_table.total()) + " fresh kicks";
+    if (gain <= 0)
+      r.reason = what + ": not better than the planner";
+    else if (gain < o.min_gain)
+      r.reason = what + ": gain below --min-gain " + pct(o.min_gain) + " points";
+    else if (!(r.p < o.alpha))
+      r.reason = what + ": not significant at alpha " + pval(o.alpha);
+    else
+      r.chosen = true, r.reason = what;
+  }
+  return res;
+}
+
+std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpponent& o) {
+  if (!o.chosen) throw Error("internal: no chosen table for " + o.opponent);
+  std::string hash;
+  for (const auto& e : r.config.value("opponents", json::array()))
+    if (e.value("name", "") == o.opponent) hash = e.value("hash", "");
+  std::string desc = std::string(kMark) + " (seed " + std::to_string(r.config.value("seed", 0ull)) + ", " +
+                     r.config.value("mode", std::string("?")) + " mode, rules " +
+                     r.config.value("rules", std::string("?")) + ", model hash " + hash + "). Screen: " +
+                     std::to_string(r.candidates.size()) + " routines x " + std::to_string(o.planner.total()) +
+                     " kicks, prior " + std::to_string(static_cast<int>(r.config["learner"].value("prior_kicks", 0.0))) +
+                     " kicks; best single routine " + o.best_fixed + ". Confirmation (seed " +
+                     std::to_string(r.config["learner"].value("confirm_seed", 0ull)) + "): table " +
+                     rate_text(o.confirm_table) + " vs planner " + rate_text(o.confirm_planner) + " (" +
+                     std::to_string(o.wins) + " won / " + std::to_string(o.losses) +
+                     " lost, exact one-sided McNemar p = " + pval(o.p) + ") vs fixed:" + o.best_fixed + " " +
+                     rate_text(o.confirm_fixed) + ".";
+  nlohmann::ordered_json j;
+  j["name"] = o.opponent;
+  j["description"] = desc;
+  nlohmann::ordered_json z;
+  for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
+  j["zone_routines"] = z;
+  return j.dump(2) + "\n";
+}
+
+void write_routine_files(RoutineLearnResult& r, const std::string& dir) {
+  for (auto& o : r.opponents)
+    o.file = learn::write_or_remove(dir, o.opponent, o.chosen ? std::optional(routine_file_text(r, o)) : std::nullopt,
+                                    kMark, "learn-routines");
+}
+
+std::string format_routine_table(const RoutineLearnResult& r) {
+  std::string out;
+  char line[320];
+  for (const auto& o : r.opponents) {
+    out += o.opponent + ": planner " + rate_text(o.planner) + ", best single routine " + o.best_fixed + " ";
+    for (std::size_t k = 0; k < r.candidates.size(); ++k)
+      if (r.candidates[k] == o.best_fixed) out += rate_text(o.routines[k]);
+    out += "\n";
+    std::snprintf(line, sizeof line, "  %-9s %6s  %-28s %-32s %-32s %s\n", "zone", "kicks", "routine", "its screen rate",
+                  "planner there", "score");
+    out += line;
+    for (const auto& zr : o.zones)
+      for (std::size_t i = 0; i < zr.routines.size(); ++i) {
+        std::snprintf(line, sizeof line, "  %-9s %6s  %-28s %-32s %-32s %s\n", i ? "" : plan::zone_name(zr.zone),
+                      i ? "" : std::to_string(zr.kicks).c_str(), zr.routines[i].c_str(), rate_text(zr.counts[i]).c_str(),
+                      i ? "" : rate_text(zr.planner).c_str(), pct(zr.scores[i]).c_str());
+        out += line;
+      }
+    if (o.confirmed)
+      out += "  confirmation: table " + rate_text(o.confirm_table) + ", planner " + rate_text(o.confirm_planner) +
+             ", fixed:" + o.best_fixed + " " + rate_text(o.confirm_fixed) + "\n";
+    out += "  -> " + std::string(o.chosen ? "written: " : "not written: ") + o.reason +
+           (o.file.empty() ? "" : " -> " + o.file) + "\n\n";
+  }
+  return out;
+}
+
+json routine_result_json(const RoutineLearnResult& r) {
+  auto cj = [](const OutcomeCounts& c) { return json{{"kicks", c.total()}, {"goals", c.goals()}}; };
+  json opps = json::array();
+  for (const auto& o : r.opponents) {
+    json routines = json::object();
+    for (std::size_t k = 0; k < r.candidates.size(); ++k) routines[r.candidates[k]] = cj(o.routines[k]);
+    json zones = json::array();
+    for (const auto& zr : o.zones) {
+      json rs = json::array();
+      for (std::size_t i = 0; i < zr.routines.size(); ++i)
+        rs.push_back({{"routine", zr.routines[i]}, {"score", zr.scores[i]}, {"screen", cj(zr.counts[i])}});
+      zones.push_back({{"zone", plan::zone_name(zr.zone)}, {"kicks", zr.kicks}, {"planner", cj(zr.planner)}, {"routines", rs}});
+    }
+    json e = {{"opponent", o.opponent}, {"planner", cj(o.planner)}, {"routines", routines},
+              {"best_fixed", o.best_fixed}, {"zones", zones},     {"table_screen", cj(o.table_screen)},
+              {"chosen", o.chosen},         {"reason", o.reason}};
+    if (o.confirmed)
+      e["confirmation"] = {{"planner", cj(o.confirm_planner)}, {"table", cj(o.confirm_table)},
+                           {"fixed", cj(o.confirm_fixed)},     {"won", o.wins},
+                           {"lost", o.losses},                 {"p", o.p},
+                           {"won_vs_fixed", o.wins_fixed},     {"lost_vs_fixed", o.losses_fixed}};
+    if (o.chosen) e["zone_routines"] = zone_table_json(o);
+    opps.push_back(e);
+  }
+  return {{"config", r.config}, {"opponents", opps}};
+}
+
+}  // namespace sslkit::eval
