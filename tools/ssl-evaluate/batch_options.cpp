@@ -1,4 +1,4 @@
-// Options shared by ssl-evaluate run and learn-initial: both play batches of kicks with
+// Options shared by ssl-evaluate run, learn-initial and learn-routines: both play batches of kicks with
 // lib/eval's runner, so the opponents, rules, restarts, routines, mode and threads read alike.
 #include "commands.hpp"
 #include "core/progress.hpp"
@@ -23,6 +23,19 @@ void add_batch_options(CLI::App& app, eval::BatchOptions& b, const char* fast_he
   app.add_flag_callback("--progress", [] { sslkit::Progress::force(true); },
                         "Show progress even when stderr is not a terminal");
   app.add_flag_callback("--no-progress", [] { sslkit::Progress::force(false); }, "Never show progress");
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  for (;;) {
+    auto comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
 }
 
 }  // namespace sslkit::evaluate

@@ -63,17 +63,8 @@ Command add_learn_initial(CLI::App& parent) {
       "  ssl-evaluate learn-initial --fast --kicks 400 --confirm-kicks 1000 --alpha 0.01 -o learned/\n");
   c.run = [opt] {
     auto& lo = opt->learn;
-    lo.candidates.clear();
+    lo.candidates = split_list(opt->candidates);
     if (opt->confirm->count()) lo.confirm_kicks = opt->confirm_kicks;
-    if (!opt->candidates.empty()) {
-      std::size_t start = 0;
-      for (;;) {
-        auto comma = opt->candidates.find(',', start);
-        lo.candidates.push_back(opt->candidates.substr(start, comma == std::string::npos ? comma : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-    }
     eval::LearnResult r = eval::learn_initial_actions(lo);
     eval::write_learned(r, lo.output_dir);
     if (!opt->json.empty()) eval::write_text_atomic(opt->json, eval::learn_result_json(r).dump(1) + "\n");

@@ -67,17 +67,8 @@ Command add_learn_routines(CLI::App& parent) {
       "  ssl-evaluate learn-routines --fast --opponents builtin:zonal --candidates side-direct-shot,corner-short -o learned/\n");
   c.run = [opt] {
     auto& lo = opt->learn;
-    lo.candidates.clear();
+    lo.candidates = split_list(opt->candidates);
     if (opt->confirm->count()) lo.confirm_kicks = opt->confirm_kicks;
-    if (!opt->candidates.empty()) {
-      std::size_t start = 0;
-      for (;;) {
-        auto comma = opt->candidates.find(',', start);
-        lo.candidates.push_back(opt->candidates.substr(start, comma == std::string::npos ? comma : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-    }
     eval::RoutineLearnResult r = eval::learn_zone_routines(lo);
     eval::write_routine_files(r, lo.output_dir);
     if (!opt->json.empty()) eval::write_text_atomic(opt->json, eval::routine_result_json(r).dump(1) + "\n");

@@ -4,6 +4,8 @@
 // subcommand and the function that runs it once parsing succeeded.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "eval/batch.hpp"
 
@@ -26,5 +28,7 @@ Command add_learn_routines(CLI::App& parent);  // per-opponent routine per zone 
 // The batch options run and learn-initial share (batch_options.cpp): --opponents, --rules,
 // --restarts, --routines, --fast, --threads, --progress/--no-progress.
 void add_batch_options(CLI::App& app, eval::BatchOptions& b, const char* fast_help);
+// "a,b,c" -> {"a", "b", "c"}; "" -> {} (the learners' --candidates).
+std::vector<std::string> split_list(const std::string& text);
 
 }  // namespace sslkit::evaluate
