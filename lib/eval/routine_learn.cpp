@@ -132,7 +132,14 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
   BatchConfig sc = base;
   for (const auto& c : res.candidates) sc.policies.push_back(fixed(c));
   Report& screen = res.screen;
-  {
+  if (!o.screen_report.empty()) {
+    screen = read_report_file(o.screen_report);
+    if (screen.config != sc.to_json())
+      throw DataError("the screen was played with another configuration than this run's (seed, kicks, opponents, "
+                      "candidates, rules, restarts or mode differ)",
+                      o.screen_report + ": config");
+    if (!screen.coverage.complete()) throw DataError("the screen is one shard only; merge it first", o.screen_report);
+  } else {
     learn::ProgressMonitor monitor(bo.progress, std::uint64_t{sc.kicks} * sc.opponents.size() * sc.policies.size(),
                                    &played, "learn-routines screen");
     screen = run_batch(sc, learn::counted(make(sc), &played), ro);

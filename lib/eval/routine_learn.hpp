@@ -53,6 +53,11 @@ struct RoutineLearnOptions {
   // nothing is written: the screen's own estimate of its winners is optimistic).
   std::optional<std::uint32_t> confirm_kicks;
   std::string output_dir;               // where OPPONENT.json files go (empty: nothing written)
+  // A screen played before (its --screen-json): used instead of playing it again, so another
+  // prior or --top decides on the same kicks. Its configuration must be the one this run would
+  // play (seed, kicks, opponents and their hashes, candidates, rules, restarts, mode); DataError
+  // naming the file otherwise.
+  std::string screen_report;
 };
 
 struct ZoneRoutines {

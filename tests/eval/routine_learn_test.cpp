@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "eval/batch.hpp"
+#include "eval/report.hpp"
 #include "plan/opponent.hpp"
 
 namespace sslkit::eval {
@@ -205,6 +206,34 @@ TEST(EvalLearnRoutines, DeterministicForASeedAndAnyThreadCount) {
   EXPECT_NE(routine_result_json(learn_zone_routines(o, fake(zonal_table()))), a);
   EXPECT_NE(routine_confirm_seed(4), 4u);
   EXPECT_NE(routine_confirm_seed(4), confirm_seed(4));  // not learn-initial's kicks
+}
+
+TEST(EvalLearnRoutines, ASavedScreenDecidesAgainWithoutReplayingIt) {
+  RoutineLearnOptions o = options(60);
+  RoutineLearnResult first = learn_zone_routines(o, fake(zonal_table()));
+  const std::string path = temp_dir("screen") + ".json";
+  write_text_atomic(path, report_json_text(first.screen));
+  // Against a simulator where every routine scores alike a replayed screen would choose
+  // otherwise; the saved one gives the first run's table (the confirmation is played anew).
+  o.screen_report = path;
+  RoutineLearnResult again = learn_zone_routines(o, fake({}));
+  EXPECT_EQ(report_json_text(again.screen), report_json_text(first.screen));
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(again.opponents[i].zones.size(), first.opponents[i].zones.size());
+    for (std::size_t k = 0; k < first.opponents[i].zones.size(); ++k)
+      EXPECT_EQ(again.opponents[i].zones[k].routines, first.opponents[i].zones[k].routines);
+  }
+  EXPECT_FALSE(again.opponents[0].chosen);  // the confirmation against fake({}) finds no gain
+  o.prior_kicks = 1e6;  // another prior on the same kicks: one table for both opponents
+  RoutineLearnResult pooled = learn_zone_routines(o, fake(zonal_table()));
+  for (std::size_t i = 0; i < pooled.opponents[0].zones.size(); ++i)
+    EXPECT_EQ(pooled.opponents[0].zones[i].routines, pooled.opponents[1].zones[i].routines);
+  o.batch.kicks = 61;  // not the saved screen's configuration
+  EXPECT_THROW(learn_zone_routines(o, fake(zonal_table())), DataError);
+  o.batch.kicks = 60;
+  o.candidates.pop_back();
+  EXPECT_THROW(learn_zone_routines(o, fake(zonal_table())), DataError);
+  std::remove(path.c_str());
 }
 
 TEST(EvalLearnRoutines, WithoutConfirmationNothingIsChosen) {

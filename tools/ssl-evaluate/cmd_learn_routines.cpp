@@ -59,6 +59,11 @@ Command add_learn_routines(CLI::App& parent) {
   c.app->add_option("--screen-json", opt->screen_json,
                     "The screen's report (every kick, the format of run --json; merge, --md, --svg read it)")
       ->type_name("FILE");
+  c.app->add_option("--screen", l.screen_report,
+                    "Decide on a screen saved by --screen-json instead of playing it again (same seed, kicks, "
+                    "opponents, candidates; e.g. another --prior-kicks)")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
   c.app->add_flag("-q,--quiet", opt->quiet, "No table on stdout");
   c.app->footer(
       "Examples:\n"
