@@ -13,7 +13,7 @@ mkdir -p "$OUT"
 say() { printf '\n== %s\n' "$*"; }
 missing=()
 
-say "1. Table 1 (and Table 4's planner+initial): free kicks against the five built-in opponent defence models (200 kicks each)"
+say "1. Table 1 (and the planner with per-opponent knowledge, planner+initial): free kicks against the five built-in opponent defence models (200 kicks each)"
 policies="primitive,planner"
 if ! "$BIN/ssl-evaluate" run --fast --kicks 1 --policy planner --opponents builtin:zonal -q --no-progress >/dev/null 2>"$OUT/probe.err"; then
   echo "NOT AVAILABLE YET: the planner policy ($(tail -n1 "$OUT/probe.err" | sed 's/^[^:]*: error: //'))."
@@ -24,11 +24,12 @@ fi
 # Table 1 runs in --fast mode (truth -> policy -> physics) to stay within the demo's time bar;
 # step 1b shows the full chain (the default mode of run) on a few kicks.
 mode=(--fast)
-# The per-opponent initial actions learned with `ssl-evaluate learn-initial` (data/initial-actions/,
-# held-out seed 2017 is this run's) add the paper's Table 4 column: planner+initial.
+# What `ssl-evaluate learn-routines` learned per opponent offline (data/learned/: the routine to
+# play from each zone; training seeds 4 and 5, never this run's seed 2017) adds the column of the
+# planner with per-opponent knowledge, the paper's Table 4 idea: planner+initial.
 initial=()
 if [ "$policies" != primitive ]; then
-  for f in data/initial-actions/*.json; do [ -e "$f" ] && initial+=(--initial-action "$f"); done
+  for f in data/learned/*.json; do [ -e "$f" ] && initial+=(--initial-action "$f"); done
 fi
 start=$(date +%s.%N)
 "$BIN/ssl-evaluate" run "${mode[@]}" --kicks 200 --seed 2017 --policy "$policies" "${initial[@]}" --threads 2 \
