@@ -14,12 +14,13 @@
 // routine with the highest shrunken rate is kept:
 //     score(R, opp, zone) = (goals(R, opp, zone) + m * pooled(R, zone)) / (kicks(opp, zone) + m)
 // pooled(R, zone) the routine's rate from that zone over every opponent of the screen, m =
-// prior_kicks. Why this prior: a routine's worth from a zone is mostly the same against every
-// defence (session 8, 5-fold cross-validation on training seed 4, 200 kicks per opponent: one
-// table for all opponents 39.6 %, one per opponent shrunk toward it with m = 40 38.8 %, per
-// opponent with no prior 37.5 %, per opponent shrunk toward the routine's rate over all zones
-// 36.4 %, the best single routine 34.6 %), and where a defence differs, its own kicks outweigh
-// the prior as they accumulate.
+// prior_kicks. Why this prior: much of a routine's worth from a zone holds against every
+// defence, and where a defence differs its own kicks outweigh the prior as they accumulate.
+// Session 8: 5-fold cross-validation on training seed 4 (200 kicks per opponent): m = 40
+// 38.8 %, one table for all opponents 39.6 %, no prior 37.5 %, a prior toward the routine's
+// rate over all zones 36.4-38.1 % (m = 20-80), side-direct-shot alone 34.6 %; with 400 kicks per
+// opponent (seed 5) the per-opponent tables beat one table for all by 4.6 points on the
+// confirmation kicks (39.9 vs 35.3 %).
 // Confirmation: fresh kicks (a seed derived from the training seed) play the planner, the
 // planner restricted to the learned table (policy planner+initial with the file), and the
 // screen's best single routine of each opponent (fixed:R, all zones). The table is written only

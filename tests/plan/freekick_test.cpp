@@ -1,6 +1,8 @@
 // The free-kick hierarchy: routines as data, races, rules, initial actions, determinism.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -388,23 +390,23 @@ TEST(PlanOpponent, ZoneRoutinesRestrictTheChoiceInTheirZoneOnly) {
   dom.prepare(s, 0);
   std::vector<std::string> names;
   for (const auto& c : dom.contexts()) names.push_back(su.book.routines[static_cast<std::size_t>(c.routine)].name);
-  // The zone's patterns (side-* is not of the corner zone: match_zone still applies).
-  EXPECT_EQ(names, (std::vector<std::string>{"corner-short"}));
-  // With match_zone off (ssl-evaluate) the patterns reach across zones; deny still wins.
-  FreeKickDomain all(su.book, su.opp, su.rules, [] {
-    SearchOptions o;
-    o.match_zone = false;
-    return o;
-  }());
-  all.prepare(s, 0);
-  std::vector<std::string> wide;
-  for (const auto& c : all.contexts()) wide.push_back(su.book.routines[static_cast<std::size_t>(c.routine)].name);
-  EXPECT_GT(wide.size(), 5u);
-  for (const auto& n : wide) {
+  // The zone's patterns, across zones (side-* routines are played from the corner too: the
+  // table names what to play from here); deny still wins.
+  ASSERT_GT(names.size(), 5u);
+  for (const auto& n : names) {
     EXPECT_TRUE(n == "corner-short" || n.rfind("side-", 0) == 0) << n;
     EXPECT_NE(n, "side-direct-shot");
   }
-  // A zone without an entry (side) keeps every routine allow/deny leave.
+  EXPECT_NE(std::find(names.begin(), names.end(), "corner-short"), names.end());
+  // A zone without an entry keeps the match by zone: from the side only side routines.
+  FkState side = s;
+  side.ball = Vec2(0.5 * su.rules.field.half_length(), su.rules.field.half_width() - 0.3);
+  ASSERT_EQ(classify_zone(side.ball, su.rules.field), Zone::kSide);
+  dom.prepare(side, 0);
+  ASSERT_FALSE(dom.contexts().empty());
+  for (const auto& c : dom.contexts())
+    EXPECT_EQ(su.book.routines[static_cast<std::size_t>(c.routine)].zone, Zone::kSide);
+  // allowed(r, zone) on its own.
   const Routine& r = su.book.routines[static_cast<std::size_t>(su.book.find("corner-near-post"))];
   EXPECT_FALSE(su.opp.allowed(r, Zone::kCorner));
   EXPECT_TRUE(su.opp.allowed(r, Zone::kSide));
@@ -478,6 +480,31 @@ TEST(PlanRace, FlatSpeedInvertsTheBallModel) {
 }  // namespace
 
 namespace {
+TEST(PlanOpponent, ShippedLearnedTablesLeaveTheLiveToolARoutineInEveryZone) {
+  // data/learned/*.json go to ssl-plan-freekick --opponent, whose planner matches routines by
+  // zone: a table naming a routine of another zone must still leave it to play.
+  RuleSet rules = RuleSet::rules_2017();
+  RoutineBook book = RoutineBook::load(routines_path(), rules);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SSLKIT_SOURCE_DIR) + "/data/learned")) {
+    OpponentConfig c = OpponentConfig::load(e.path().string());
+    ++files;
+    EXPECT_EQ(c.zone_routines.size(), 4u) << e.path();
+    for (Zone z : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf}) {
+      for (const Vec2& ball : reference_balls(z, rules.field)) {
+        FkState s = corner_state(rules.field);
+        s.ball = ball;
+        s.ours[1].pos = ball + Vec2(0.1, 0.05);  // the place kicker at the ball
+        FreeKickDomain dom(book, c, rules);
+        dom.prepare(s, 0);
+        ASSERT_EQ(dom.contexts().size(), 1u) << e.path() << " " << zone_name(z);
+        EXPECT_EQ(book.routines[static_cast<std::size_t>(dom.contexts()[0].routine)].name, c.zone_routines[z][0]);
+      }
+    }
+  }
+  EXPECT_EQ(files, 5);
+}
+
 TEST(PlanOpponent, ShippedOpponentFilesLoadAndLeaveRoutinesToChoose) {
   RuleSet rules = RuleSet::division_b();
   RoutineBook book = RoutineBook::load(routines_path(), rules);
