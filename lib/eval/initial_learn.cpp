@@ -310,9 +310,7 @@ std::string learned_file_name(const std::string& opponent) { return learn::file_
 std::string learned_file_text(const LearnResult& r, const OpponentLearnResult& o) {
   if (!o.chosen || o.best < 0) throw Error("internal: no chosen action for " + o.opponent);
   const auto& b = o.candidates[static_cast<std::size_t>(o.best)];
-  std::string hash;
-  for (const auto& e : r.config.value("opponents", json::array()))
-    if (e.value("name", "") == o.opponent) hash = e.value("hash", "");
+  const std::string hash = learn::model_hash(r.config, o.opponent);
   std::string desc = std::string(kLearnedMark) + " (seed " + std::to_string(r.config.value("seed", 0ull)) + ", " +
                      r.config.value("mode", std::string("?")) + " mode, rules " +
                      r.config.value("rules", std::string("?")) + ", model hash " + hash + "). Screen (" +
@@ -328,14 +326,10 @@ std::string learned_file_text(const LearnResult& r, const OpponentLearnResult& o
   else
     desc += "; exact one-sided McNemar p = " + pval(b.p) + ", x " + std::to_string(o.candidates.size()) +
             " candidates (Bonferroni) = " + pval(b.p_adjusted) + ".";
-  nlohmann::ordered_json j;
-  j["name"] = o.opponent;
-  j["description"] = desc;
   nlohmann::ordered_json a;
   a["type"] = plan::action_type_name(b.action.type);
   if (!b.action.role.empty()) a["role"] = b.action.role;
-  j["initial_action"] = a;
-  return j.dump(2) + "\n";
+  return learn::opponent_file_text(o.opponent, desc, "initial_action", a);
 }
 
 void write_learned(LearnResult& r, const std::string& dir) {

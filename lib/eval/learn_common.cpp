@@ -80,6 +80,21 @@ std::string rate_text(const OutcomeCounts& c) {
          std::to_string(c.total()) + ")";
 }
 
+std::string model_hash(const nlohmann::json& config, const std::string& opponent) {
+  for (const auto& e : config.value("opponents", nlohmann::json::array()))
+    if (e.value("name", "") == opponent) return e.value("hash", "");
+  return "";
+}
+
+std::string opponent_file_text(const std::string& opponent, const std::string& description, const std::string& key,
+                               const nlohmann::ordered_json& value) {
+  nlohmann::ordered_json j;
+  j["name"] = opponent;
+  j["description"] = description;
+  j[key] = value;
+  return j.dump(2) + "\n";
+}
+
 std::string file_name(const std::string& opponent) {
   std::string s;
   for (char ch : opponent) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "core/progress.hpp"
 #include "eval/runner.hpp"
 
@@ -58,6 +60,12 @@ std::string rate_text(const OutcomeCounts& c);  // "20.0 % [15.0, 26.1] (40/200)
 }  // namespace sslkit::eval::learn
 
 namespace sslkit::eval::learn {
+
+// The model hash of `opponent` in a batch configuration echo ("" if absent).
+std::string model_hash(const nlohmann::json& config, const std::string& opponent);
+// A learned opponent file: {"name", "description", key: value}, 2-space indented, newline at the end.
+std::string opponent_file_text(const std::string& opponent, const std::string& description, const std::string& key,
+                               const nlohmann::ordered_json& value);
 
 // OPPONENT.json with the name made file-safe.
 std::string file_name(const std::string& opponent);

@@ -259,9 +259,7 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
 
 std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpponent& o) {
   if (!o.chosen) throw Error("internal: no chosen table for " + o.opponent);
-  std::string hash;
-  for (const auto& e : r.config.value("opponents", json::array()))
-    if (e.value("name", "") == o.opponent) hash = e.value("hash", "");
+  const std::string hash = learn::model_hash(r.config, o.opponent);
   std::string desc = std::string(kMark) + " (seed " + std::to_string(r.config.value("seed", 0ull)) + ", " +
                      r.config.value("mode", std::string("?")) + " mode, rules " +
                      r.config.value("rules", std::string("?")) + ", model hash " + hash + "). Screen: " +
@@ -273,13 +271,9 @@ std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpp
                      std::to_string(o.wins) + " won / " + std::to_string(o.losses) +
                      " lost, exact one-sided McNemar p = " + pval(o.p) + ") vs fixed:" + o.best_fixed + " " +
                      rate_text(o.confirm_fixed) + ".";
-  nlohmann::ordered_json j;
-  j["name"] = o.opponent;
-  j["description"] = desc;
   nlohmann::ordered_json z;
   for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
-  j["zone_routines"] = z;
-  return j.dump(2) + "\n";
+  return learn::opponent_file_text(o.opponent, desc, "zone_routines", z);
 }
 
 void write_routine_files(RoutineLearnResult& r, const std::string& dir) {
