@@ -93,6 +93,8 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     // The full chain adds the camera model and fusion (~22 ms per kick) and decides on every
     // fused frame: a smaller refinement keeps 1000 kicks within a minute on 2 cores.
     if (full_chain) co.refine_nodes = kFullChainRefineNodes;
+    // --fast hands the controller the simulator's truth: its robot velocities do not lag.
+    co.commanded_velocity = full_chain;
     // Our robots' limits as lib/sim gives them (acceleration, braking, 3 m/s).
     co.planner.race.own = MotionLimits{3.0, 6.0, 3.0, 0.0};
     co.skills.limits = co.planner.race.own;

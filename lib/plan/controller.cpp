@@ -109,6 +109,12 @@ Controller::View Controller::view(const WorldState& world, const Referee* ref) c
   }
   v.s.place_kicker = v.s.holder = kicker;
   if (kicker >= 0) v.s.aim = v.s.ours[static_cast<std::size_t>(kicker)].theta;
+  if (opt_.commanded_velocity)
+    for (int i = 0; i < v.s.n_ours; ++i) {
+      Robot& r = v.s.ours[static_cast<std::size_t>(i)];
+      if (r.id < cmd_vel_.size() && cmd_t_[r.id] > 0 && now_ - cmd_t_[r.id] <= opt_.commanded_velocity_age)
+        r.vel = cmd_vel_[r.id];
+    }
   return v;
 }
 
@@ -193,6 +199,7 @@ void Controller::command(const View& v, int i, const SkillCommand& c, Output& ou
   for (auto& x : *out.commands.mutable_commands())
     if (x.id() == r.id) rc = &x;
   if (!rc) return;
+  if (r.id < cmd_vel_.size()) cmd_vel_[r.id] = c.motion.vel, cmd_t_[r.id] = now_;
   rc->set_vel_forward(static_cast<float>(rf.x()));
   rc->set_vel_left(static_cast<float>(rf.y()));
   rc->set_vel_angular(static_cast<float>(c.motion.angular));
@@ -364,6 +371,7 @@ void Controller::finish(const View& v, const std::string& result, Output& out) {
 Controller::Output Controller::step(const WorldState& world, const Referee* ref, double t) {
   Output out;
   out.commands.set_team(opt_.team);
+  now_ = t;
   View v = view(world, ref);
   // One command per robot, by id, even for robots with nothing to do (zero velocity).
   for (int i = 0; i < v.s.n_ours; ++i) {

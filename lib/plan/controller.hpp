@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // The closed loop of ssl-plan-freekick, callable in process (the evaluator runs thousands of
 // kicks through it): (world state, referee state, time) -> commands for all our robots, plus a
 // sslkit.Plan record per decision.
@@ -35,6 +36,13 @@ struct ControllerOptions {
   // follow (measured: 52 of 271 received passes chose Dribble, the holder stood still, 0 goals).
   // false removes Dribble from the search (planner.search.dribble_dirs = 0).
   bool plan_dribbles = false;
+  // Our robots' motion is planned from the velocity we commanded them last (when it is at most
+  // commanded_velocity_age old) instead of the world state's: a tracker's velocity lags the
+  // robot by a few frames, and bang-bang from a lagging velocity accelerates a receiver at a
+  // fraction of its limit (session 8, full chain: 0 of 16 chips received; with it 6 of 16, and
+  // 17 -> 27 % goals on training seed 3). Off for a world state that is the simulator's truth.
+  bool commanded_velocity = true;
+  double commanded_velocity_age = 0.1;  // [s]
   SkillParams skills;
 };
 
@@ -90,6 +98,10 @@ class Controller {
   bool counter_valid_ = false;
   double t_command_ = 0;           // [s] when our free kick was given
   double t_kick_ = 0;              // [s] when the ball got in play
+  // The velocity each of our robots (by id) was commanded last, in the attacking frame, and when.
+  double now_ = 0;
+  mutable std::array<Vec2, 16> cmd_vel_{};
+  mutable std::array<double, 16> cmd_t_{};
   Vec2 ball_at_command_ = Vec2::Zero();
   int holder_id_ = -1;             // teammate that received, during play
   Decision follow_;                // decision of the holder after a reception

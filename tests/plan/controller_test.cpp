@@ -291,3 +291,37 @@ TEST(PlanController, AnOpponentNextToOurHeldBallDoesNotEndThePlay) {
 }
 
 }  // namespace
+
+namespace {
+
+// A tracker that reports every robot at rest (the extreme of a lagging velocity estimate).
+double max_speed_with_a_tracker_at_rest(bool commanded_velocity) {
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(fk_test::routines_path(), rules);
+  ControllerOptions o = options(rules);
+  o.commanded_velocity = commanded_velocity;
+  Controller ctl(book, OpponentConfig{}, o);
+  Sim sim(rules.field);
+  sim.command(Referee::STOP, Referee::DIRECT_FREE_BLUE);
+  double max_v = 0;
+  for (int f = 0; f < 90; ++f) {
+    if (f == 30) sim.command(Referee::DIRECT_FREE_BLUE);
+    auto out = ctl.step(sim.world, &sim.ref, sim.t);
+    for (const auto& c : out.commands.commands()) max_v = std::max(max_v, std::hypot(double{c.vel_forward()}, double{c.vel_left()}));
+    sim.apply(out.commands, 1.0 / 60);
+    for (auto& r : *sim.world.mutable_robots()) r.mutable_vel()->set_x(0), r.mutable_vel()->set_y(0);
+  }
+  return max_v;
+}
+
+TEST(PlanController, PlansMotionFromTheCommandedVelocityNotALaggingTracker) {
+  // Bang-bang from the reported velocity 0 every frame commands one frame of acceleration
+  // (plus the skill's look-ahead) and no more; from the velocity it commanded last the
+  // controller accelerates its robots as planned.
+  const double with = max_speed_with_a_tracker_at_rest(true);
+  const double without = max_speed_with_a_tracker_at_rest(false);
+  EXPECT_GT(with, 1.0) << without;
+  EXPECT_GT(with, 1.5 * without);
+}
+
+}  // namespace
