@@ -245,6 +245,19 @@ TEST(EvalLearnRoutines, WithoutConfirmationNothingIsChosen) {
   EXPECT_EQ(r.opponents[0].zones[0].routines[0], "corner-short");  // the screen still reports
 }
 
+TEST(EvalLearnRoutines, AGainBelowTheMarginOrNotSignificantIsNotWritten) {
+  RoutineLearnOptions o = options(60);
+  o.min_gain = 0.9;  // the table's ~+40 points are below a 90-point margin
+  RoutineLearnResult r = learn_zone_routines(o, fake(zonal_table()));
+  EXPECT_FALSE(r.opponents[0].chosen);
+  EXPECT_NE(r.opponents[0].reason.find("--min-gain"), std::string::npos) << r.opponents[0].reason;
+  o.min_gain = 0;
+  o.confirm_kicks = 2;  // two fresh kicks cannot be significant
+  r = learn_zone_routines(o, fake(zonal_table()));
+  EXPECT_FALSE(r.opponents[0].chosen);
+  EXPECT_NE(r.opponents[0].reason.find("not"), std::string::npos) << r.opponents[0].reason;
+}
+
 TEST(EvalLearnRoutines, BadOptionsAreUsageErrors) {
   RoutineLearnOptions o = options(10);
   o.candidates = {"no-such-routine"};
