@@ -333,9 +333,7 @@ std::string learned_file_text(const LearnResult& r, const OpponentLearnResult& o
 }
 
 void write_learned(LearnResult& r, const std::string& dir) {
-  for (auto& o : r.opponents)
-    o.file = learn::write_or_remove(dir, o.opponent, o.chosen ? std::optional(learned_file_text(r, o)) : std::nullopt,
-                                    kLearnedMark, "learn-initial");
+  learn::write_files(r, dir, learned_file_text, kLearnedMark, "learn-initial");
 }
 
 std::string format_learn_table(const LearnResult& r) {

@@ -77,4 +77,15 @@ std::string file_name(const std::string& opponent);
 std::string write_or_remove(const std::string& dir, const std::string& opponent, const std::optional<std::string>& text,
                             const std::string& mark, const std::string& learner);
 
+
+// write_or_remove for every opponent of a learner's result (anything with `opponents`, each
+// with `opponent`, `chosen` and `file`); `text(result, opponent)` is the file of a chosen one.
+template <class Result, class Text>
+void write_files(Result& r, const std::string& dir, const Text& text, const std::string& mark,
+                 const std::string& learner) {
+  for (auto& o : r.opponents)
+    o.file = write_or_remove(dir, o.opponent, o.chosen ? std::optional<std::string>(text(r, o)) : std::nullopt, mark,
+                             learner);
+}
+
 }  // namespace sslkit::eval::learn

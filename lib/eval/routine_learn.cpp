@@ -277,9 +277,7 @@ std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpp
 }
 
 void write_routine_files(RoutineLearnResult& r, const std::string& dir) {
-  for (auto& o : r.opponents)
-    o.file = learn::write_or_remove(dir, o.opponent, o.chosen ? std::optional(routine_file_text(r, o)) : std::nullopt,
-                                    kMark, "learn-routines");
+  learn::write_files(r, dir, routine_file_text, kMark, "learn-routines");
 }
 
 std::string format_routine_table(const RoutineLearnResult& r) {
