@@ -98,7 +98,9 @@ class Controller {
   bool counter_valid_ = false;
   double t_command_ = 0;           // [s] when our free kick was given
   double t_kick_ = 0;              // [s] when the ball got in play
-  // The velocity each of our robots (by id) was commanded last, in the attacking frame, and when.
+  // The velocity each of our robots (by id) was commanded last, in the attacking frame, and when
+  // (frame time; 0 = never: a command at frame time 0 is not used, which only the simulator's
+  // very first step can give).
   double now_ = 0;
   mutable std::array<Vec2, 16> cmd_vel_{};
   mutable std::array<double, 16> cmd_t_{};
