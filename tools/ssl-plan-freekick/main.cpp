@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
     co.planner.search.depth_routine = 2;
     co.planner.rule_options.deadline_margin = margin;
     auto book = sslkit::plan::RoutineBook::load(routines, co.rules);
-    auto opp = opponent.empty() ? sslkit::plan::OpponentConfig{} : sslkit::plan::OpponentConfig::load(opponent);
+    sslkit::plan::OpponentConfig opp;
+    if (!opponent.empty()) opp = sslkit::plan::OpponentConfig::load(opponent);
     sslkit::plan::Controller controller(book, opp, co);
     return sslkit::plan::run_plan_stream(controller, so);
   });
