@@ -39,7 +39,9 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
     plan::OpponentConfig oc = plan::OpponentConfig::load(path);
     if (target.empty()) {
       target = oc.name;
-      if (!names.count(target))
+      // A file for "default" (learn-routines --generic) plays every opponent without its own.
+      if (target == "default" && !names.count(target)) target = "*";
+      else if (!names.count(target))
         throw UsageError("the file is for opponent '" + target +
                              "', which is not among the opponent models; use OPPONENT=FILE (or *=FILE for all)",
                          path);

@@ -23,6 +23,7 @@ using learn::signed_points;
 // Written at the start of every learned file's description: marks files this learner may
 // replace or remove.
 constexpr const char* kMark = "Learned by ssl-evaluate learn-routines";
+constexpr const char* kGenericName = "default";  // the generic table's opponent name (and file)
 constexpr plan::Zone kZones[] = {plan::Zone::kCorner, plan::Zone::kSide, plan::Zone::kCentral, plan::Zone::kOwnHalf};
 
 std::string default_book_path() { return std::string(SSLKIT_DATA_DIR) + "/routines/routines.json"; }
@@ -45,6 +46,41 @@ json zone_table_json(const RoutineLearnOpponent& o) {
   json z = json::object();
   for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
   return z;
+}
+
+// The generic table: the screen's cells of all opponents end to end (one cell per candidate),
+// chosen with no prior, i.e. by the rates pooled over the opponents.
+RoutineLearnOpponent pool_opponents(const RoutineLearnResult& res, const Report& screen, const BatchConfig& base,
+                                    const std::vector<std::vector<plan::Zone>>& zones_of,
+                                    const std::vector<std::map<plan::Zone, double>>& pooled, unsigned top) {
+  RoutineLearnOpponent g;
+  g.opponent = kGenericName;
+  Cell planner;
+  std::vector<Cell> cells(res.candidates.size());
+  std::vector<plan::Zone> zone_of;
+  for (std::size_t oi = 0; oi < base.opponents.size(); ++oi) {
+    const auto& name = base.opponents[oi].name;
+    const Cell* pc = screen.find(name, "planner");
+    planner.kicks.insert(planner.kicks.end(), pc->kicks.begin(), pc->kicks.end());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const Cell* c = screen.find(name, "fixed:" + res.candidates[k]);
+      cells[k].kicks.insert(cells[k].kicks.end(), c->kicks.begin(), c->kicks.end());
+    }
+    zone_of.insert(zone_of.end(), zones_of[oi].begin(), zones_of[oi].end());
+  }
+  std::vector<const Cell*> ptrs;
+  for (auto& c : cells) {
+    g.routines.push_back(c.counts());
+    ptrs.push_back(&c);
+  }
+  g.planner = planner.counts();
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < cells.size(); ++k)
+    if (g.routines[k].goals() > g.routines[best].goals()) best = k;
+  g.best_fixed = res.candidates[best];
+  g.zones = choose_zone_routines(res.candidates, ptrs, planner, zone_of, pooled, 0.0, top);
+  for (const auto& zr : g.zones) g.table_screen += zr.counts.front();
+  return g;
 }
 
 }  // namespace
@@ -150,6 +186,7 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
   res.config["learner"] = {{"candidates", res.candidates},
                            {"prior_kicks", o.prior_kicks},
                            {"top", o.top},
+                           {"generic", o.generic},
                            {"alpha", o.alpha},
                            {"min_gain", o.min_gain},
                            {"confirm_kicks", confirm_kicks},
@@ -196,6 +233,8 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
     res.opponents.push_back(std::move(r));
   }
 
+  if (o.generic) res.opponents = {pool_opponents(res, screen, base, zones_of, pooled, o.top)};
+
   if (confirm_kicks > 0) {
     BatchConfig cc = base;
     cc.seed = routine_confirm_seed(base.seed);
@@ -209,6 +248,11 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
       fixed_names.insert(r.best_fixed);
       zr[r.opponent] = zone_table_json(r);
     }
+    if (o.generic) {
+      const json table = zr[kGenericName];
+      zr = json::object();
+      for (const auto& opp : base.opponents) zr[opp.name] = table;
+    }
     for (const auto& n : fixed_names) cc.policies.push_back(fixed(n));
     cc.extra["initial_actions"] = json::object();
     cc.extra["zone_routines"] = zr;
@@ -220,17 +264,25 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
       rep = run_batch(cc, learn::counted(make(cc), &played), ro);
     }
     for (auto& r : res.opponents) {
-      const Cell* c0 = rep.find(r.opponent, "planner");
-      const Cell* c1 = rep.find(r.opponent, "planner+initial");
-      const Cell* cf = rep.find(r.opponent, "fixed:" + r.best_fixed);
-      if (!c0 || !c1 || !cf) throw Error("internal: missing confirmation cell for " + r.opponent);
+      // The generic table's evidence: every opponent's kicks together.
+      std::vector<std::string> played_against = {r.opponent};
+      if (o.generic) {
+        played_against.clear();
+        for (const auto& opp : base.opponents) played_against.push_back(opp.name);
+      }
       r.confirmed = true;
-      r.confirm_planner = c0->counts();
-      r.confirm_table = c1->counts();
-      r.confirm_fixed = cf->counts();
-      learn::Paired p = learn::paired(*c0, *c1), pf = learn::paired(*cf, *c1);
-      r.wins = p.wins, r.losses = p.losses;
-      r.wins_fixed = pf.wins, r.losses_fixed = pf.losses;
+      for (const auto& name : played_against) {
+        const Cell* c0 = rep.find(name, "planner");
+        const Cell* c1 = rep.find(name, "planner+initial");
+        const Cell* cf = rep.find(name, "fixed:" + r.best_fixed);
+        if (!c0 || !c1 || !cf) throw Error("internal: missing confirmation cell for " + name);
+        r.confirm_planner += c0->counts();
+        r.confirm_table += c1->counts();
+        r.confirm_fixed += cf->counts();
+        learn::Paired p = learn::paired(*c0, *c1), pf = learn::paired(*cf, *c1);
+        r.wins += p.wins, r.losses += p.losses;
+        r.wins_fixed += pf.wins, r.losses_fixed += pf.losses;
+      }
       r.p = mcnemar_one_sided(r.wins, r.losses);
     }
   }
@@ -259,13 +311,23 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
 
 std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpponent& o) {
   if (!o.chosen) throw Error("internal: no chosen table for " + o.opponent);
-  const std::string hash = learn::model_hash(r.config, o.opponent);
+  const bool generic = r.config["learner"].value("generic", false);
+  std::string models, prior;
+  if (generic) {
+    // Which defences the table was learned on, by name and content hash.
+    for (const auto& e : r.config.value("opponents", json::array()))
+      models += (models.empty() ? "" : ", ") + e.value("name", "") + " " + e.value("hash", "");
+    models = "one table for the opponent models " + models;
+    prior = "rates pooled over the opponents";
+  } else {
+    models = "model hash " + learn::model_hash(r.config, o.opponent);
+    prior = "prior " + std::to_string(static_cast<int>(r.config["learner"].value("prior_kicks", 0.0))) + " kicks";
+  }
   std::string desc = std::string(kMark) + " (seed " + std::to_string(r.config.value("seed", 0ull)) + ", " +
                      r.config.value("mode", std::string("?")) + " mode, rules " +
-                     r.config.value("rules", std::string("?")) + ", model hash " + hash + "). Screen: " +
+                     r.config.value("rules", std::string("?")) + ", " + models + "). Screen: " +
                      std::to_string(r.candidates.size()) + " routines x " + std::to_string(o.planner.total()) +
-                     " kicks, prior " + std::to_string(static_cast<int>(r.config["learner"].value("prior_kicks", 0.0))) +
-                     " kicks; best single routine " + o.best_fixed + ". Confirmation (seed " +
+                     " kicks, " + prior + "; best single routine " + o.best_fixed + ". Confirmation (seed " +
                      std::to_string(r.config["learner"].value("confirm_seed", 0ull)) + "): table " +
                      rate_text(o.confirm_table) + " vs planner " + rate_text(o.confirm_planner) + " (" +
                      std::to_string(o.wins) + " won / " + std::to_string(o.losses) +

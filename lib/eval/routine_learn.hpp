@@ -21,6 +21,10 @@
 // rate over all zones 36.4-38.1 % (m = 20-80), side-direct-shot alone 34.6 %; with 400 kicks per
 // opponent (seed 5) the per-opponent tables beat one table for all by 4.6 points on the
 // confirmation kicks (39.9 vs 35.3 %).
+// generic: one table from the rates pooled over the opponents (prior_kicks is not used), checked
+// the same way with every opponent's confirmation kicks pooled. Session 9, leave-one-opponent-out
+// on training seed 4: such a table learned on four styles scores on the fifth what the best
+// single routine does (34.6 %), well above the planner's own root choice (20.6 %).
 // Confirmation: fresh kicks (a seed derived from the training seed) play the planner, the
 // planner restricted to the learned table (policy planner+initial with the file), and the
 // screen's best single routine of each opponent (fixed:R, all zones). The table is written only
@@ -48,6 +52,11 @@ struct RoutineLearnOptions {
   std::vector<std::string> candidates;  // routine names; empty: every routine of the book
   double prior_kicks = 40;              // m above [kicks]; 0: each opponent's own rate
   unsigned top = 1;                     // routines kept per zone (> 1: the planner chooses among them)
+  // One table for every opponent (the name "default"): per zone the routines with the best rate
+  // pooled over all the screen's opponents, confirmed on all their fresh kicks together. For
+  // opponents nobody has a file for: run --initial-action '*=default.json', ssl-plan-freekick's
+  // default configuration.
+  bool generic = false;
   double alpha = 0.05;
   double min_gain = 0.0;                // [1] over the planner in the confirmation
   // Kicks per opponent of the confirmation; unset: the same as batch.kicks; 0: none (then

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 
 #include <unistd.h>
@@ -193,6 +194,63 @@ TEST(EvalLearnRoutines, LearnsTheTableConfirmsItAndWritesAFileTheToolsRead) {
   std::ofstream(dir + "/zonal.json") << R"({"name": "zonal", "description": "mine"})";
   write_routine_files(none, dir);
   EXPECT_TRUE(fs::exists(dir + "/zonal.json"));
+  fs::remove_all(dir);
+}
+
+// --generic: one table from the rates pooled over the opponents. From the corner corner-short
+// wins on the pool (zonal 0.7, wall-heavy 0.1: 0.4) over side-direct-shot (0.3, 0.35) although
+// wall-heavy alone would play side-direct-shot there; elsewhere side-direct-shot wins for both.
+TEST(EvalLearnRoutines, GenericLearnsOneTableForEveryOpponentFromThePooledRates) {
+  FakeSimulator::Table t = zonal_table();
+  for (Zone z : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf}) {
+    t["wall-heavy"]["corner-short"][z] = 0.1;
+    t["wall-heavy"]["side-direct-shot"][z] = z == Zone::kCorner ? 0.35 : 0.5;
+  }
+  RoutineLearnOptions o = options(300);
+  o.generic = true;
+  o.prior_kicks = 0;  // not used: the generic table has no per-opponent rates to shrink
+  RoutineLearnResult r = learn_zone_routines(o, fake(t));
+  ASSERT_EQ(r.opponents.size(), 1u);
+  const auto& g = r.opponents[0];
+  EXPECT_EQ(g.opponent, "default");
+  EXPECT_EQ(g.planner.total(), 600u);  // both opponents' screen kicks
+  EXPECT_EQ(g.best_fixed, "side-direct-shot");
+  ASSERT_EQ(g.zones.size(), 4u);
+  for (const auto& zr : g.zones)
+    EXPECT_EQ(zr.routines.at(0), zr.zone == Zone::kCorner ? "corner-short" : "side-direct-shot") << plan::zone_name(zr.zone);
+  ASSERT_TRUE(g.confirmed);
+  EXPECT_EQ(g.confirm_table.total(), 600u);
+  EXPECT_EQ(g.confirm_planner.total(), 600u);
+  EXPECT_GT(g.confirm_table.rate(), g.confirm_planner.rate() + 0.2);
+  EXPECT_TRUE(g.chosen) << g.reason;
+  EXPECT_TRUE(r.config["learner"]["generic"].get<bool>());
+
+  std::string dir = temp_dir("generic");
+  write_routine_files(r, dir);
+  ASSERT_EQ(g.file, dir + "/default.json");
+  EXPECT_FALSE(fs::exists(dir + "/zonal.json"));
+  plan::OpponentConfig oc = plan::OpponentConfig::load(g.file);
+  EXPECT_EQ(oc.name, "default");
+  EXPECT_EQ(oc.zone_routines[Zone::kCorner], (std::vector<std::string>{"corner-short"}));
+  std::string text;
+  {
+    std::ifstream in(g.file);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  EXPECT_NE(text.find("one table for the opponent models zonal "), std::string::npos) << text;
+  // Every opponent without a file of its own plays it (a file named "default" is '*=FILE').
+  std::ofstream(dir + "/zonal.json") << R"({"name": "zonal", "zone_routines": {"side": ["corner-short"]}})";
+  BatchOptions bo;
+  bo.opponents = {"builtin:zonal", "builtin:wall-heavy"};
+  bo.fast = true;
+  bo.policies = "planner";
+  bo.initial_actions = {g.file, dir + "/zonal.json"};
+  BatchConfig c = make_batch_config(bo);
+  EXPECT_EQ(c.extra["zone_routines"]["wall-heavy"]["corner"], nlohmann::json::array({"corner-short"}));
+  EXPECT_EQ(c.extra["zone_routines"]["wall-heavy"]["side"], nlohmann::json::array({"side-direct-shot"}));
+  EXPECT_EQ(c.extra["zone_routines"]["zonal"], nlohmann::json::parse(R"({"side": ["corner-short"]})"));
+  bo.initial_actions = {g.file, "*=" + g.file};
+  EXPECT_THROW(make_batch_config(bo), UsageError);
   fs::remove_all(dir);
 }
 

@@ -40,6 +40,9 @@ Command add_learn_routines(CLI::App& parent) {
                     "Shrinkage: an opponent's rate from a zone counts as this many kicks at the routine's rate from "
                     "that zone over all opponents (0: none)")
       ->capture_default_str();
+  c.app->add_flag("--generic", l.generic,
+                  "One table for every opponent (rates pooled over them), written as default.json: for opponents "
+                  "without a file of their own (run --initial-action '*=FILE', ssl-plan-freekick's default)");
   c.app->add_option("--top", l.top, "Routines kept per zone (more than 1: the planner chooses among them)")
       ->check(CLI::Range(1u, 60u))
       ->capture_default_str();
