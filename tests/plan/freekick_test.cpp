@@ -502,7 +502,7 @@ TEST(PlanOpponent, ShippedLearnedTablesLeaveTheLiveToolARoutineInEveryZone) {
       }
     }
   }
-  EXPECT_EQ(files, 5);
+  EXPECT_EQ(files, 6);  // five opponents and default.json (learn-routines --generic)
 }
 
 TEST(PlanOpponent, ShippedOpponentFilesLoadAndLeaveRoutinesToChoose) {

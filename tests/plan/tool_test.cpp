@@ -9,6 +9,7 @@
 
 #include "fk_fixture.hpp"
 #include "io/stream.hpp"
+#include "plan/opponent.hpp"
 
 using namespace sslkit;
 
@@ -97,7 +98,12 @@ TEST(PlanTool, SameInputSameSeedByteIdenticalOutput) {
   while ((pos = a.find("\"plan\":{", pos)) != std::string::npos) ++plans, ++pos;
   EXPECT_EQ(commands, 120u);
   EXPECT_GE(plans, 1u);  // the routine stays locked during STOP: one record unless it changes
-  EXPECT_NE(a.find("\"routine\":\"corner-"), std::string::npos);
+  // Without --opponent the shipped table for any opponent names the routine from this corner;
+  // --opponent none leaves the choice to the search, which matches routines by zone.
+  plan::OpponentConfig generic = plan::OpponentConfig::load(std::string(SSLKIT_SOURCE_DIR) + "/data/learned/default.json");
+  EXPECT_NE(a.find("\"routine\":\"" + generic.zone_routines.at(plan::Zone::kCorner).at(0) + "\""), std::string::npos);
+  ASSERT_EQ(sh(base + " --opponent none -o " + dir + "/n.jsonl"), 0);
+  EXPECT_NE(slurp(dir + "/n.jsonl").find("\"routine\":\"corner-"), std::string::npos);
   // Binary output of the same run decodes to the same number of envelopes.
   ASSERT_EQ(sh(base + " --format pb -o " + dir + "/c.pb"), 0);
   EnvelopeReader r(dir + "/c.pb");

@@ -1,5 +1,6 @@
 // ssl-plan-freekick: free kicks planned with MAXQ-OP over predefined routines.
 // Thin main: options and wiring; the planner and the closed loop are in lib/plan.
+#include <filesystem>
 #include <string>
 
 #include "core/cli.hpp"
@@ -39,7 +40,10 @@ int main(int argc, char** argv) {
   app.add_option("-o,--out", so.out, "commands + plans: -, FILE, udp://...")->capture_default_str();
   app.add_option("--format", so.format, "output encoding: json | pb")->capture_default_str()->check(CLI::IsMember({"json", "pb"}));
   app.add_option("--routines", routines, "routine book (JSON)")->capture_default_str();
-  app.add_option("--opponent", opponent, "per-opponent configuration (JSON); default: no override, default defence");
+  const std::string default_opponent = std::string(SSLKIT_DATA_DIR) + "/learned/default.json";
+  app.add_option("--opponent", opponent,
+                 "per-opponent configuration (JSON); default: the shipped table for any opponent (" + default_opponent +
+                     ", learn-routines --generic), default defence; none: no override at all");
   app.add_option("--rules", rules, "rule set: 2017 | div-a | div-b")->capture_default_str()->check(CLI::IsMember({"2017", "div-a", "div-b"}));
   app.add_option("--seed", seed, "seed of every random choice")->capture_default_str();
   app.add_option("--choice-nodes", choice_nodes, "search budget of the routine choice [nodes]")->capture_default_str()->check(CLI::Range(1, 100000000));
@@ -64,7 +68,10 @@ int main(int argc, char** argv) {
     co.planner.rule_options.deadline_margin = margin;
     auto book = sslkit::plan::RoutineBook::load(routines, co.rules);
     sslkit::plan::OpponentConfig opp;
-    if (!opponent.empty()) opp = sslkit::plan::OpponentConfig::load(opponent);
+    // Without a file for this opponent: which routine to play from each zone as learned against
+    // five defensive styles (the search's own root choice scores well below it; BENCHMARKS.md).
+    if (opponent.empty() && std::filesystem::exists(default_opponent)) opponent = default_opponent;
+    if (!opponent.empty() && opponent != "none") opp = sslkit::plan::OpponentConfig::load(opponent);
     sslkit::plan::Controller controller(book, opp, co);
     return sslkit::plan::run_plan_stream(controller, so);
   });
