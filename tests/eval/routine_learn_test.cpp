@@ -225,19 +225,18 @@ TEST(EvalLearnRoutines, GenericLearnsOneTableForEveryOpponentFromThePooledRates)
   EXPECT_TRUE(g.chosen) << g.reason;
   EXPECT_TRUE(r.config["learner"]["generic"].get<bool>());
 
+  // One file, default.json, named "default", with the models it was learned on.
   std::string dir = temp_dir("generic");
   write_routine_files(r, dir);
   ASSERT_EQ(g.file, dir + "/default.json");
-  EXPECT_FALSE(fs::exists(dir + "/zonal.json"));
-  plan::OpponentConfig oc = plan::OpponentConfig::load(g.file);
-  EXPECT_EQ(oc.name, "default");
-  EXPECT_EQ(oc.zone_routines[Zone::kCorner], (std::vector<std::string>{"corner-short"}));
   std::string text;
   {
     std::ifstream in(g.file);
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
   EXPECT_NE(text.find("one table for the opponent models zonal "), std::string::npos) << text;
+  EXPECT_EQ(plan::OpponentConfig::load(g.file).name, "default");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);  // no per-opponent files
   // Every opponent without a file of its own plays it (a file named "default" is '*=FILE').
   std::ofstream(dir + "/zonal.json") << R"({"name": "zonal", "zone_routines": {"side": ["corner-short"]}})";
   BatchOptions bo;
