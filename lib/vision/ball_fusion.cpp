@@ -382,7 +382,10 @@ void BallFusion::process(const CameraFrame& f, const std::vector<FusedRobot>& ro
       // A detection the primary's own hypothesis on this camera did not take (a
       // ghost or a pink blob in a frame that missed the ball) moves the primary
       // only once its own hypothesis is confirmed by further detections.
-      if (puid && a.uid != puid) {
+      // So does a detection beyond the base radius on a camera where the primary has no
+      // hypothesis: one ghost 1.8 m from a ball the cameras had lost became the ball
+      // for 0.18 s (seed 78 at 735.67 s) while the real one, placed 5 m away, matured.
+      if (a.uid != puid && (puid || d > p_.search_radius)) {
         const BallHypothesis* h = tr.find(a.uid);
         if (!h || h->updates < static_cast<std::uint32_t>(p_.tracker.mature_updates)) continue;
       }

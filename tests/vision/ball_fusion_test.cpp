@@ -99,6 +99,34 @@ TEST(VisionBallFusion, BallSeenElsewhereForGoodReplacesThePrimary) {
   EXPECT_LT((*last - b).norm(), 0.01);
 }
 
+// The ball was placed 4 m away, where only camera 1 sees it; camera 0 no longer sees anything.
+// Camera 1 also sees one ghost 1 m from where the ball was, inside the grown search radius of
+// the unseen primary: a detection on a camera where the primary has no hypothesis of its own
+// must mature before it moves the primary that far (seed 78 at 735.67 s: a ghost 1.8 m away
+// was the ball for 0.18 s while the real one, placed 5 m away, matured).
+TEST(VisionBallFusion, GhostOnAnotherCameraDoesNotTakeOverALostBall) {
+  Fusion fu;
+  Rng rng(5);
+  const Vec2 a(0.5, 0.5), b(4.0, -1.0), ghost(1.3, 1.1);
+  double nearest_ghost = 1e9;
+  std::optional<Vec2> last;
+  for (int k = 0; k < 120; ++k) {
+    const double t = k * kDt;
+    auto noisy = [&](const Vec2& p) { return p + Vec2(rng.normal(0, 0.0015), rng.normal(0, 0.0015)); };
+    auto b0 = fu.frame(0, t, k < 60 ? std::vector<Vec2>{noisy(a)} : std::vector<Vec2>{});
+    std::vector<Vec2> d1;
+    if (k >= 60) d1.push_back(noisy(b));
+    if (k == 66) d1.push_back(ghost);
+    last = fu.frame(1, t + 0.5 * kDt, d1);
+    if (k < 60) continue;
+    for (const auto& x : {b0, last})
+      if (x) nearest_ghost = std::min(nearest_ghost, (*x - ghost).norm());
+  }
+  EXPECT_GT(nearest_ghost, 0.5);
+  ASSERT_TRUE(last.has_value());
+  EXPECT_LT((*last - b).norm(), 0.01);  // and the placed ball takes over
+}
+
 // A ball rolling at 1.4 m/s far from every robot; the camera misses it for a
 // frame, then sees only a false blob 0.38 m off (inside the hypothesis' speed
 // gate, 14 m/s). No robot can have touched the ball and no wall is near, so its
