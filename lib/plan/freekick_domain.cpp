@@ -5,6 +5,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "plan/formation.hpp"
+
 namespace sslkit::plan {
 
 const char* end_name(End e) {
@@ -107,14 +109,16 @@ void FreeKickDomain::prepare(const FkState& s0, int goalie, const std::vector<in
   memo_ = {};
   const Field& f = rules_.rules().field;
   Zone zone = classify_zone(s0.ball, f);
-  // The opponent's zone_routines name what to play from this zone, wherever the routine was
-  // written for (learned offline): they replace the match by zone.
-  const bool listed = opp_.zone_routines.count(zone) > 0;
+  // The opponent's zone_routines (or formation_routines for the set-up in front of us) name
+  // what to play from this zone, wherever the routine was written for (learned offline): they
+  // replace the match by zone.
+  const std::string formation = opp_.formation_routines.empty() ? std::string() : observe_formation(s0, f).key();
+  const bool listed = opp_.routines_for(zone, formation) != nullptr;
   for (std::size_t k = 0; k < book_.routines.size() && ctx_.size() < 1023; ++k) {
     const Routine& r = book_.routines[k];
     // An explicit list (the holder's follow-up within the running routine) is not filtered by
     // zone: the ball has moved since the restart.
-    if ((opt_.match_zone && !only && !listed && r.zone != zone) || !(only ? opp_.allowed(r) : opp_.allowed(r, zone)))
+    if ((opt_.match_zone && !only && !listed && r.zone != zone) || !(only ? opp_.allowed(r) : opp_.allowed(r, zone, formation)))
       continue;
     if (only && std::find(only->begin(), only->end(), static_cast<int>(k)) == only->end()) continue;
     RoutineContext c;

@@ -55,11 +55,18 @@ bool OpponentConfig::allowed(const Routine& r) const {
   return false;
 }
 
-bool OpponentConfig::allowed(const Routine& r, Zone zone) const {
-  if (!allowed(r)) return false;
+const std::vector<std::string>* OpponentConfig::routines_for(Zone zone, const std::string& formation) const {
+  if (auto z = formation_routines.find(zone); z != formation_routines.end())
+    if (auto f = z->second.find(formation); f != z->second.end()) return &f->second;
   auto it = zone_routines.find(zone);
-  if (it == zone_routines.end()) return true;
-  for (const auto& a : it->second)
+  return it == zone_routines.end() ? nullptr : &it->second;
+}
+
+bool OpponentConfig::allowed(const Routine& r, Zone zone, const std::string& formation) const {
+  if (!allowed(r)) return false;
+  const std::vector<std::string>* list = routines_for(zone, formation);
+  if (!list) return true;
+  for (const auto& a : *list)
     if (matches(a, r)) return true;
   return false;
 }
@@ -75,6 +82,18 @@ std::vector<std::string> strings(const json& j, const std::string& where) {
   }
   return v;
 }
+// A zone name of zone_routines / formation_routines.
+Zone zone_key(const std::string& name, const std::string& where) {
+  for (Zone x : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf})
+    if (name == zone_name(x)) return x;
+  throw DataError("unknown zone '" + name + "' (corner, side, central, own-half)", where);
+}
+// A routine list: an empty one would leave the zone without any routine (no legal free kick).
+std::vector<std::string> patterns(const json& j, const std::string& where) {
+  std::vector<std::string> v = strings(j, where);
+  if (v.empty()) throw DataError("expected at least one routine pattern", where);
+  return v;
+}
 double num(const json& j, const char* key, double dflt, const std::string& where) {
   if (!j.contains(key)) return dflt;
   if (!j[key].is_number()) throw DataError("expected a number", where + "." + key);
@@ -86,7 +105,8 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
   OpponentConfig c;
   if (!j.is_object()) throw DataError("expected an object", where);
   for (auto it = j.begin(); it != j.end(); ++it) {
-    static const char* keys[] = {"name", "description", "initial_action", "allow", "deny", "zone_routines", "defense", "model", "race", "rewards"};
+    static const char* keys[] = {"name",    "description", "initial_action", "allow", "deny", "zone_routines",
+                                 "formation_routines", "defense", "model", "race", "rewards"};
     bool ok = false;
     for (const char* k : keys) ok |= it.key() == k;
     if (!ok) throw DataError("unknown field '" + it.key() + "'", where);
@@ -117,17 +137,18 @@ OpponentConfig OpponentConfig::from_json(const json& j, const std::string& where
     const json& z = j["zone_routines"];
     std::string w = where + ": zone_routines";
     if (!z.is_object()) throw DataError("expected an object {\"ZONE\": [routine patterns]}", w);
+    for (auto it = z.begin(); it != z.end(); ++it)
+      c.zone_routines[zone_key(it.key(), w)] = patterns(it.value(), w + "." + it.key());
+  }
+  if (j.contains("formation_routines")) {
+    const json& z = j["formation_routines"];
+    std::string w = where + ": formation_routines";
+    if (!z.is_object()) throw DataError("expected an object {\"ZONE\": {\"FORMATION\": [routine patterns]}}", w);
     for (auto it = z.begin(); it != z.end(); ++it) {
-      bool found = false;
-      for (Zone x : {Zone::kCorner, Zone::kSide, Zone::kCentral, Zone::kOwnHalf})
-        if (it.key() == zone_name(x)) {
-          found = true;
-          std::vector<std::string> v = strings(it.value(), w + "." + it.key());
-          // An empty list would leave the zone without any routine (no legal free kick).
-          if (v.empty()) throw DataError("expected at least one routine pattern", w + "." + it.key());
-          c.zone_routines[x] = std::move(v);
-        }
-      if (!found) throw DataError("unknown zone '" + it.key() + "' (corner, side, central, own-half)", w);
+      auto& m = c.formation_routines[zone_key(it.key(), w)];
+      const std::string wz = w + "." + it.key();
+      if (!it.value().is_object()) throw DataError("expected an object {\"FORMATION\": [routine patterns]}", wz);
+      for (auto f = it.value().begin(); f != it.value().end(); ++f) m[f.key()] = patterns(f.value(), wz + "." + f.key());
     }
   }
   if (j.contains("defense")) c.defense = DefenseSetup::from_json(j["defense"], where + ": defense");

@@ -52,6 +52,11 @@ struct OpponentConfig {
   // learn-routines`: which routine works from where is an offline finding per opponent, like
   // the initial action; the search still plays the chosen routine's actions.
   std::map<Zone, std::vector<std::string>> zone_routines;
+  // Per zone and observed defence set-up (Formation::key(), e.g. "b3-m0-w2"), the routines to
+  // play there (JSON "formation_routines": {"corner": {"b3-m0-w2": [patterns]}}); it takes
+  // precedence over the zone's zone_routines entry, a set-up without an entry falls back to it.
+  // Written by `ssl-evaluate learn-routines --formations`.
+  std::map<Zone, std::map<std::string, std::vector<std::string>>> formation_routines;
   DefenseSetup defense;            // OUR set-up when THEY take a free kick
   MotionLimits model = MotionLimits::opponent();  // how THEIR robots move after our kick (races)
   // Who of THEM runs for the ball after our kick (JSON "race": {"chase": "ball|receiver|hold"
@@ -60,8 +65,11 @@ struct OpponentConfig {
   Rewards rewards;
 
   bool allowed(const Routine& r) const;
-  // allowed(r) and, when zone_routines has an entry for `zone`, one of its patterns matches.
-  bool allowed(const Routine& r, Zone zone) const;
+  // allowed(r) and, when routines_for(zone, formation) has a list, one of its patterns matches.
+  bool allowed(const Routine& r, Zone zone, const std::string& formation = "") const;
+  // The routine patterns for a kick from `zone` against the set-up `formation`: the
+  // formation_routines entry, else the zone_routines entry, else nullptr (no restriction).
+  const std::vector<std::string>* routines_for(Zone zone, const std::string& formation = "") const;
   static OpponentConfig from_json(const nlohmann::json& j, const std::string& where);
   static OpponentConfig load(const std::string& path);
 };

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "fk_fixture.hpp"
+#include "plan/formation.hpp"
 #include "plan/freekick_planner.hpp"
 
 using namespace sslkit;
@@ -424,6 +425,51 @@ TEST(PlanOpponent, ZoneRoutinesRestrictTheChoiceInTheirZoneOnly) {
       FAIL() << bad;
     } catch (const DataError& e) {
       EXPECT_NE(e.message().find("opp.json: zone_routines"), std::string::npos) << e.message();
+    }
+  }
+}
+
+TEST(PlanFormation, CountsBlockersWallMarkersAndADeepGoalie) {
+  Env su("div-b");
+  const Field& f = su.rules.field;
+  FkState s = corner_state(f);  // one blocker, two at the defence area, goalie 0.28 m out
+  EXPECT_EQ(observe_formation(s, f).key(), "b1-m0-w2");
+  s.theirs[0].pos = Vec2(f.half_length() - 0.05, 0.0);
+  EXPECT_EQ(observe_formation(s, f).key(), "b1-m0-w2-deep");
+  s.theirs[4].pos = s.ours[4].pos + Vec2(0.3, 0.1);  // marks our robot 4
+  EXPECT_EQ(observe_formation(s, f).key(), "b1-m1-w2-deep");
+  s.theirs[5].pos = s.ours[1].pos + Vec2(0.2, 0.0);  // next to our place kicker: no marker, a blocker
+  EXPECT_EQ(observe_formation(s, f).key(), "b2-m1-w2-deep");
+  for (int j : {1, 2, 4}) s.theirs[static_cast<std::size_t>(j)].pos = s.ball + Vec2(-0.6, 0.1 * j - 0.4);
+  EXPECT_EQ(observe_formation(s, f).blockers, 3);  // five at the ball: capped
+  EXPECT_EQ(observe_formation(s, f).key(), "b3-m0-w0-deep");
+}
+
+TEST(PlanOpponent, FormationRoutinesTakePrecedenceForTheirSetUpOnly) {
+  Env su("div-b");
+  su.opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"zone_routines": {"corner": ["corner-short"]},
+      "formation_routines": {"corner": {"b1-m0-w2": ["side-direct-shot"]}}})"), "test");
+  auto names = [&](const FkState& s) {
+    FreeKickDomain dom(su.book, su.opp, su.rules);
+    dom.prepare(s, 0);
+    std::vector<std::string> n;
+    for (const auto& c : dom.contexts()) n.push_back(su.book.routines[static_cast<std::size_t>(c.routine)].name);
+    return n;
+  };
+  FkState s = corner_state(su.rules.field);
+  EXPECT_EQ(names(s), (std::vector<std::string>{"side-direct-shot"}));
+  s.theirs[3].pos = Vec2(0.0, -2.0);  // the blocker leaves: "b0-m0-w2" has no entry, the zone's list
+  EXPECT_EQ(names(s), (std::vector<std::string>{"corner-short"}));
+  EXPECT_EQ(su.opp.routines_for(Zone::kCorner, "b1-m0-w2")->front(), "side-direct-shot");
+  EXPECT_EQ(su.opp.routines_for(Zone::kCorner, "b9")->front(), "corner-short");
+  EXPECT_EQ(su.opp.routines_for(Zone::kSide, "b1-m0-w2"), nullptr);
+  for (const char* bad : {R"({"formation_routines": {"penalty": {}}})", R"({"formation_routines": {"corner": ["x"]}})",
+                          R"({"formation_routines": {"corner": {"b1-m0-w2": []}}})", R"({"formation_routines": []})"}) {
+    try {
+      OpponentConfig::from_json(nlohmann::json::parse(bad), "opp.json");
+      FAIL() << bad;
+    } catch (const DataError& e) {
+      EXPECT_NE(e.message().find("opp.json: formation_routines"), std::string::npos) << e.message();
     }
   }
 }
