@@ -146,43 +146,48 @@ void kick_trace_commit() {
 
 namespace {
 
+// The episode of one kick, set up but not started: both teams placed by lib/sim's free-kick
+// set-up (scene seed: the same for every policy), the defenders on their model's slots, the
+// ball at the restart. `attacker` plays our team.
+std::unique_ptr<sim::Episode> set_up_kick(const BatchConfig& cfg, const KickSimSettings& s, const KickSetup& k,
+                                          sim::Controller attacker) {
+  const DefenseModel& model = defense_model_of(*k.opponent);
+  sim::EpisodeConfig ec;
+  ec.world.rules = cfg.rules;
+  ec.world.robot_yellow = defender_spec(model);
+  ec.world.cap_kick_to_rules = false;  // exceeding the limit must show as a violation
+  ec.referee.rules = cfg.rules;
+  ec.referee.kicking_team = sim::TeamColor::kBlue;
+  ec.referee.blue_on_positive_half = false;  // blue attacks +x: the attack frame is the field frame
+  ec.referee.stop_duration = s.stop_duration;
+  ec.referee.episode_timeout = cfg.rules.free_kick_time + s.play_time;
+  ec.referee.blue_name = "sslkit";
+  ec.referee.yellow_name = model.name;
+  ec.control_period = s.control_period;
+  ec.max_duration = s.stop_duration + ec.referee.episode_timeout + 1.0;
+  Rng scene(k.scene_seed);
+  const std::uint64_t defence_seed = scene.next();
+  auto run = std::make_unique<sim::Episode>(ec, std::move(attacker), make_model_defender(k.opponent->model, defence_seed));
+  sim::FreeKickSetup fs;
+  fs.kicking = sim::TeamColor::kBlue;
+  fs.ball = k.restart;
+  fs.attackers = cfg.rules.robots_per_team;
+  fs.defenders = cfg.rules.robots_per_team;
+  sim::setup_free_kick(run->world(), run->referee(), fs, scene);
+  place_defenders(run->world(), run->referee(), sim::TeamColor::kYellow, k.opponent->model, defence_seed);
+  return run;
+}
+
 class PhysicsKick : public KickSimulator {
  public:
   PhysicsKick(const BatchConfig& cfg, const KickSimSettings& s) : cfg_(cfg), s_(s) {}
 
   KickResult play(const KickSetup& k) override {
-    const DefenseModel& model = defense_model_of(*k.opponent);
-    sim::EpisodeConfig ec;
-    ec.world.rules = cfg_.rules;
-    ec.world.robot_yellow = defender_spec(model);
-    ec.world.cap_kick_to_rules = false;  // exceeding the limit must show as a violation
-    ec.referee.rules = cfg_.rules;
-    ec.referee.kicking_team = sim::TeamColor::kBlue;
-    ec.referee.blue_on_positive_half = false;  // blue attacks +x: the attack frame is the field frame
-    ec.referee.stop_duration = s_.stop_duration;
-    ec.referee.episode_timeout = cfg_.rules.free_kick_time + s_.play_time;
-    ec.referee.blue_name = "sslkit";
-    ec.referee.yellow_name = model.name;
-    ec.control_period = s_.control_period;
-    ec.max_duration = s_.stop_duration + ec.referee.episode_timeout + 1.0;
-
-    // Placement: both teams from lib/sim's free-kick set-up (scene seed: the same
-    // for every policy); the defenders then stand on their model's slots.
-    Rng scene(k.scene_seed);
-    const std::uint64_t defence_seed = scene.next();
     auto attacker = std::make_shared<sim::Controller>();
-    sim::Episode run(ec,
-                     [attacker](const sim::World& w, const sim::RefereeModel& r, sim::TeamColor t, sim::TeamCommands& c) {
-                       (*attacker)(w, r, t, c);
-                     },
-                     make_model_defender(k.opponent->model, defence_seed));
-    sim::FreeKickSetup fs;
-    fs.kicking = sim::TeamColor::kBlue;
-    fs.ball = k.restart;
-    fs.attackers = cfg_.rules.robots_per_team;
-    fs.defenders = cfg_.rules.robots_per_team;
-    sim::setup_free_kick(run.world(), run.referee(), fs, scene);
-    place_defenders(run.world(), run.referee(), sim::TeamColor::kYellow, k.opponent->model, defence_seed);
+    std::unique_ptr<sim::Episode> episode = set_up_kick(cfg_, s_, k, [attacker](const sim::World& w, const sim::RefereeModel& r, sim::TeamColor t, sim::TeamCommands& c) {
+      (*attacker)(w, r, t, c);
+    });
+    sim::Episode& run = *episode;
     std::function<void(const sim::World&)> observe;
     if (s_.attacker_run) {
       AttackerRun a = s_.attacker_run(k, run.world());
@@ -224,6 +229,22 @@ class PhysicsKick : public KickSimulator {
 };
 
 }  // namespace
+
+plan::FkState kick_scene(const BatchConfig& cfg, const KickSetup& k) {
+  std::unique_ptr<sim::Episode> run = set_up_kick(cfg, KickSimSettings{}, k, {});
+  const sim::World& w = run->world();
+  plan::FkState s;
+  s.ball = w.ball().pos.head<2>();
+  for (const auto& r : w.robots()) {
+    if (!r.present) continue;
+    const bool ours = r.team == sim::TeamColor::kBlue;
+    int& n = ours ? s.n_ours : s.n_theirs;
+    if (n >= plan::kMaxRobots) continue;
+    plan::Robot& x = (ours ? s.ours : s.theirs)[static_cast<std::size_t>(n++)];
+    x.pos = r.pos, x.vel = r.vel, x.theta = r.orientation, x.id = r.id;
+  }
+  return s;
+}
 
 SimulatorFactory make_kick_simulator(const BatchConfig& config, KickSimSettings settings) {
   if (settings.full_chain && !settings.attacker_run)

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "eval/runner.hpp"
+#include "plan/world.hpp"
 #include "sim/controllers.hpp"
 #include "sim/episode.hpp"
 
@@ -76,6 +77,10 @@ void kick_trace_commit();
 
 // The factory the runner uses for --fast (truth) mode.
 SimulatorFactory make_kick_simulator(const BatchConfig& config, KickSimSettings settings);
+
+// A kick's scene as its play starts, without playing it: both teams placed, the ball at the
+// restart (attack frame, blue = ours); what the planner sees at its first decision.
+plan::FkState kick_scene(const BatchConfig& config, const KickSetup& kick);
 
 // The primitive routine (SRC's baseline): lib/sim's scripted attacker.
 sim::Controller primitive_attacker();

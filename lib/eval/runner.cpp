@@ -112,6 +112,25 @@ struct Task {
 
 }  // namespace
 
+KickSetup kick_setup(const BatchConfig& cfg, std::uint32_t opponent, std::uint32_t policy, std::uint32_t index) {
+  if (opponent >= cfg.opponents.size() || policy >= cfg.policies.size())
+    throw Error("internal: kick_setup of an opponent or policy the batch does not have");
+  KickSetup setup;
+  setup.opponent = &cfg.opponents[opponent];
+  setup.policy = &cfg.policies[policy];
+  setup.opponent_index = opponent;
+  setup.policy_index = policy;
+  setup.index = index;
+  const std::uint64_t scene_key = name_key(setup.opponent->name) ^ (std::uint64_t{index} * 0xD1B54A32D192ED03ull);
+  Rng scene = Rng::derive(cfg.seed, scene_key);
+  const RestartDistribution::Sample restart = cfg.restarts.sample(cfg.rules.field, scene);
+  setup.restart = restart.pos;
+  setup.zone = cfg.restarts.zones[restart.zone].name;
+  setup.scene_seed = scene.next();
+  setup.kick_seed = Rng::derive(cfg.seed, scene_key ^ name_key(setup.policy->seed_name())).next();
+  return setup;
+}
+
 Report run_batch(const BatchConfig& cfg, const SimulatorFactory& factory, const RunOptions& opt) {
   if (cfg.opponents.empty()) throw UsageError("no opponent models");
   if (cfg.policies.empty()) throw UsageError("no policies");
@@ -132,17 +151,8 @@ Report run_batch(const BatchConfig& cfg, const SimulatorFactory& factory, const 
 
   // Restarts are drawn up front (cheap) from the scene stream, so they are
   // identical for every policy and independent of scheduling.
-  std::vector<RestartDistribution::Sample> restart(tasks.size());
-  std::vector<std::uint64_t> scene_seed(tasks.size()), kick_seed(tasks.size());
-  for (std::size_t t = 0; t < tasks.size(); ++t) {
-    const Task& k = tasks[t];
-    const std::string& opp = cfg.opponents[k.opponent].name;
-    const std::uint64_t scene_key = name_key(opp) ^ (std::uint64_t{k.index} * 0xD1B54A32D192ED03ull);
-    Rng scene = Rng::derive(cfg.seed, scene_key);
-    restart[t] = cfg.restarts.sample(cfg.rules.field, scene);
-    scene_seed[t] = scene.next();
-    kick_seed[t] = Rng::derive(cfg.seed, scene_key ^ name_key(cfg.policies[k.policy].seed_name())).next();
-  }
+  std::vector<KickSetup> setups(tasks.size());
+  for (std::size_t t = 0; t < tasks.size(); ++t) setups[t] = kick_setup(cfg, tasks[t].opponent, tasks[t].policy, tasks[t].index);
 
   std::vector<KickRecord> records(tasks.size());
   std::atomic<std::size_t> next{0}, done{0};
@@ -162,16 +172,7 @@ Report run_batch(const BatchConfig& cfg, const SimulatorFactory& factory, const 
         std::size_t t = next.fetch_add(1);
         if (t >= tasks.size()) return;
         const Task& k = tasks[t];
-        KickSetup setup;
-        setup.opponent = &cfg.opponents[k.opponent];
-        setup.policy = &cfg.policies[k.policy];
-        setup.opponent_index = k.opponent;
-        setup.policy_index = k.policy;
-        setup.index = k.index;
-        setup.restart = restart[t].pos;
-        setup.zone = cfg.restarts.zones[restart[t].zone].name;
-        setup.scene_seed = scene_seed[t];
-        setup.kick_seed = kick_seed[t];
+        const KickSetup& setup = setups[t];
         KickResult res = sim->play(setup);
         KickRecord& r = records[t];
         r.index = k.index;

@@ -100,6 +100,10 @@ struct RunOptions {
   bool progress = true;  // draw sslkit::Progress (shown only on a terminal)
 };
 
+// Kick `index` of opponent `opponent` and policy `policy` (indices into cfg) as run_batch hands it
+// to the simulator: restart, zone and seeds; e.g. to look at a kick's scene without playing it.
+KickSetup kick_setup(const BatchConfig& cfg, std::uint32_t opponent, std::uint32_t policy, std::uint32_t index);
+
 // Runs the batch. Exceptions from the simulator stop all workers and are
 // rethrown; SIGINT/SIGTERM (sslkit::stop_requested) stop it with an Error.
 Report run_batch(const BatchConfig& config, const SimulatorFactory& factory, const RunOptions& options);

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <map>
+#include <mutex>
 #include <thread>
 
 #include "core/error.hpp"
@@ -98,6 +99,38 @@ TEST(EvalRunner, PoliciesSeeTheSameRestarts) {
   EXPECT_EQ(r.config["opponents"][1]["name"], "zonal");
   EXPECT_EQ(r.config["rules"], "2017");
   EXPECT_TRUE(r.config.contains("restarts"));
+}
+
+// kick_setup() is what run_batch hands the simulator (learners look at kicks' scenes with it).
+TEST(EvalRunner, KickSetupIsTheSetupTheBatchPlays) {
+  class Recording : public KickSimulator {
+   public:
+    explicit Recording(std::vector<KickSetup>* out, std::mutex* m) : out_(out), m_(m) {}
+    KickResult play(const KickSetup& k) override {
+      std::lock_guard<std::mutex> lock(*m_);
+      out_->push_back(k);
+      return {};
+    }
+
+   private:
+    std::vector<KickSetup>* out_;
+    std::mutex* m_;
+  };
+  auto cfg = config(9, 7);
+  std::vector<KickSetup> seen;
+  std::mutex m;
+  run_batch(cfg, [&] { return std::make_unique<Recording>(&seen, &m); }, {2, {}, false});
+  ASSERT_EQ(seen.size(), 7u * 3 * 3);
+  for (const auto& k : seen) {
+    KickSetup x = kick_setup(cfg, static_cast<std::uint32_t>(k.opponent_index), static_cast<std::uint32_t>(k.policy_index), k.index);
+    EXPECT_EQ(x.opponent, k.opponent);
+    EXPECT_EQ(x.policy, k.policy);
+    EXPECT_EQ(x.restart, k.restart);
+    EXPECT_EQ(x.zone, k.zone);
+    EXPECT_EQ(x.scene_seed, k.scene_seed);
+    EXPECT_EQ(x.kick_seed, k.kick_seed);
+  }
+  EXPECT_THROW(kick_setup(cfg, 3, 0, 0), Error);
 }
 
 TEST(EvalRunner, AddingAnOpponentOrPolicyDoesNotChangeTheOthers) {
