@@ -48,7 +48,7 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
     } else if (target != "*" && !names.count(target)) {
       throw UsageError("no opponent model named '" + target + "'", "--initial-action " + item);
     }
-    if (!oc.initial.forced() && oc.zone_routines.empty())
+    if (!oc.initial.forced() && oc.zone_routines.empty() && oc.formation_routines.empty())
       warn("no initial action and no zone_routines in the file: planner+initial plays as planner here", path);
     if (target == "*") {
       if (fallback) throw UsageError("*=FILE given twice", "--initial-action");
@@ -57,7 +57,7 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
       throw UsageError("two initial actions for opponent '" + target + "'", "--initial-action");
     }
   }
-  nlohmann::json j = nlohmann::json::object(), zr = nlohmann::json::object();
+  nlohmann::json j = nlohmann::json::object(), zr = nlohmann::json::object(), fr = nlohmann::json::object();
   for (const auto& opp : c.opponents) {
     auto it = given.find(opp.name);
     std::optional<plan::OpponentConfig> oc = it != given.end() ? std::optional(it->second) : fallback;
@@ -72,10 +72,16 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
       for (const auto& [zone, pats] : oc->zone_routines) z[plan::zone_name(zone)] = pats;
       zr[opp.name] = z;
     }
+    if (!oc->formation_routines.empty()) {
+      nlohmann::json z = nlohmann::json::object();
+      for (const auto& [zone, by] : oc->formation_routines) z[plan::zone_name(zone)] = by;
+      fr[opp.name] = z;
+    }
   }
   c.extra["initial_actions"] = j;
   // Only when a file has them: reports of initial-action-only batches keep their old form.
   if (!zr.empty()) c.extra["zone_routines"] = zr;
+  if (!fr.empty()) c.extra["formation_routines"] = fr;
   if (!has_policy) {
     Policy p;
     p.kind = Policy::Kind::kPlannerInitial;

@@ -60,9 +60,18 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     for (const auto& [name, z] : cfg.extra["zone_routines"].items())
       (*zone_routines)[name] =
           plan::OpponentConfig::from_json(nlohmann::json{{"zone_routines", z}}, "zone routines of " + name).zone_routines;
+  // ... and per zone and defence set-up (learn-routines --formations).
+  auto formation_routines =
+      std::make_shared<std::map<std::string, std::map<plan::Zone, std::map<std::string, std::vector<std::string>>>>>();
+  if (cfg.extra.contains("formation_routines"))
+    for (const auto& [name, z] : cfg.extra["formation_routines"].items())
+      (*formation_routines)[name] = plan::OpponentConfig::from_json(nlohmann::json{{"formation_routines", z}},
+                                                                    "formation routines of " + name)
+                                        .formation_routines;
   const RuleSet rules = cfg.rules;
   const bool full_chain = cfg.mode == "full";
-  return [book, rules, initial, zone_routines, full_chain](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
+  return [book, rules, initial, zone_routines, formation_routines, full_chain](
+             const KickSetup& k) -> std::unique_ptr<plan::Controller> {
     plan::OpponentConfig opp;
     opp.name = k.opponent->name;
     if (k.policy->kind == Policy::Kind::kFixed) {
@@ -81,6 +90,8 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
       if (it != initial->end()) opp.initial = it->second;
       auto zt = zone_routines->find(k.opponent->name);
       if (zt != zone_routines->end()) opp.zone_routines = zt->second;
+      auto ft = formation_routines->find(k.opponent->name);
+      if (ft != formation_routines->end()) opp.formation_routines = ft->second;
     }
     plan::ControllerOptions co;
     co.team = BLUE;

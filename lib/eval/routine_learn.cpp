@@ -9,6 +9,7 @@
 #include "eval/kick_sim.hpp"
 #include "eval/learn_common.hpp"
 #include "eval/report.hpp"
+#include "plan/formation.hpp"
 
 namespace sslkit::eval {
 
@@ -48,11 +49,26 @@ json zone_table_json(const RoutineLearnOpponent& o) {
   return z;
 }
 
+// {"corner": {"b3-m0-w2": ["routine"]}, ...}: the formation_routines of an opponent file.
+json formation_table_json(const RoutineLearnOpponent& o) {
+  json z = json::object();
+  for (const auto& f : o.formations) z[plan::zone_name(f.zone)][f.formation] = json::array({f.routine});
+  return z;
+}
+
+std::vector<FormationRoutine> choose_formation_routines(const RoutineLearnOpponent& g, const std::vector<std::string>& candidates,
+                                                        const std::vector<const Cell*>& cells,
+                                                        const std::vector<plan::Zone>& zone_of,
+                                                        const std::vector<std::string>& formation_of,
+                                                        const std::vector<std::map<plan::Zone, double>>& pooled,
+                                                        double prior_kicks);
+
 // The generic table: the screen's cells of all opponents end to end (one cell per candidate),
 // chosen with no prior, i.e. by the rates pooled over the opponents.
 RoutineLearnOpponent pool_opponents(const RoutineLearnResult& res, const Report& screen, const BatchConfig& base,
                                     const std::vector<std::vector<plan::Zone>>& zones_of,
-                                    const std::vector<std::map<plan::Zone, double>>& pooled, unsigned top) {
+                                    const std::vector<std::map<plan::Zone, double>>& pooled, unsigned top,
+                                    bool formations, double prior_kicks) {
   RoutineLearnOpponent g;
   g.opponent = kGenericName;
   Cell planner;
@@ -80,7 +96,50 @@ RoutineLearnOpponent pool_opponents(const RoutineLearnResult& res, const Report&
   g.best_fixed = res.candidates[best];
   g.zones = choose_zone_routines(res.candidates, ptrs, planner, zone_of, pooled, 0.0, top);
   for (const auto& zr : g.zones) g.table_screen += zr.counts.front();
+  if (formations) {
+    // Each kick's scene at the command (the same for every policy: set up before anyone moves).
+    std::vector<std::string> formation_of;
+    for (std::size_t oi = 0; oi < base.opponents.size(); ++oi)
+      for (const auto& k : screen.find(base.opponents[oi].name, "planner")->kicks) {
+        const KickSetup setup = kick_setup(base, static_cast<std::uint32_t>(oi), 0, k.index);
+        formation_of.push_back(plan::observe_formation(kick_scene(base, setup), base.rules.field).key());
+      }
+    g.formations = choose_formation_routines(g, res.candidates, ptrs, zone_of, formation_of, pooled, prior_kicks);
+  }
   return g;
+}
+
+// Per zone and defence set-up the candidate with the best shrunken rate; kept where it is not the
+// zone's own choice. `formation_of[i]`: kick i's set-up (the same order as the pooled cells).
+std::vector<FormationRoutine> choose_formation_routines(const RoutineLearnOpponent& g, const std::vector<std::string>& candidates,
+                                                        const std::vector<const Cell*>& cells,
+                                                        const std::vector<plan::Zone>& zone_of,
+                                                        const std::vector<std::string>& formation_of,
+                                                        const std::vector<std::map<plan::Zone, double>>& pooled,
+                                                        double prior_kicks) {
+  std::map<std::pair<plan::Zone, std::string>, std::vector<std::size_t>> kicks;
+  for (std::size_t i = 0; i < zone_of.size(); ++i) kicks[{zone_of[i], formation_of[i]}].push_back(i);
+  std::vector<FormationRoutine> out;
+  for (const auto& [cell, idx] : kicks) {
+    FormationRoutine f;
+    f.zone = cell.first;
+    f.formation = cell.second;
+    f.kicks = idx.size();
+    double best = -1;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      OutcomeCounts n;
+      for (std::size_t i : idx) n.add(cells[k]->kicks[i].outcome);
+      auto it = pooled[k].find(f.zone);
+      const double prior = it == pooled[k].end() ? 0.0 : it->second;
+      const double score = (static_cast<double>(n.goals()) + prior_kicks * prior) / (static_cast<double>(f.kicks) + prior_kicks);
+      if (score > best) best = score, f.routine = candidates[k], f.counts = n, f.score = score;
+    }
+    std::string zone_choice;
+    for (const auto& zr : g.zones)
+      if (zr.zone == f.zone) zone_choice = zr.routines.front();
+    if (f.routine != zone_choice) out.push_back(std::move(f));
+  }
+  return out;
 }
 
 }  // namespace
@@ -136,6 +195,7 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
   if (!(o.min_gain >= 0 && o.min_gain < 1)) throw UsageError("--min-gain must be in [0, 1)", "--min-gain");
   if (!(o.prior_kicks >= 0 && o.prior_kicks <= 1e6)) throw UsageError("--prior-kicks must be in [0, 1e6]", "--prior-kicks");
   if (o.top < 1) throw UsageError("--top must be at least 1", "--top");
+  if (o.formations && !o.generic) throw UsageError("--formations needs --generic", "--formations");
   BatchOptions bo = o.batch;
   bo.policies = "planner";
   bo.initial_actions.clear();
@@ -187,6 +247,7 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
                            {"prior_kicks", o.prior_kicks},
                            {"top", o.top},
                            {"generic", o.generic},
+                           {"formations", o.formations},
                            {"alpha", o.alpha},
                            {"min_gain", o.min_gain},
                            {"confirm_kicks", confirm_kicks},
@@ -233,7 +294,8 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
     res.opponents.push_back(std::move(r));
   }
 
-  if (o.generic) res.opponents = {pool_opponents(res, screen, base, zones_of, pooled, o.top)};
+  if (o.generic)
+    res.opponents = {pool_opponents(res, screen, base, zones_of, pooled, o.top, o.formations, o.prior_kicks)};
 
   if (confirm_kicks > 0) {
     BatchConfig cc = base;
@@ -251,7 +313,12 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
     if (o.generic) {
       const json table = zr[kGenericName];
       zr = json::object();
-      for (const auto& opp : base.opponents) zr[opp.name] = table;
+      json fr = json::object();
+      for (const auto& opp : base.opponents) {
+        zr[opp.name] = table;
+        if (!res.opponents.front().formations.empty()) fr[opp.name] = formation_table_json(res.opponents.front());
+      }
+      if (!fr.empty()) cc.extra["formation_routines"] = fr;
     }
     for (const auto& n : fixed_names) cc.policies.push_back(fixed(n));
     cc.extra["initial_actions"] = json::object();
@@ -319,6 +386,9 @@ std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpp
       models += (models.empty() ? "" : ", ") + e.value("name", "") + " " + e.value("hash", "");
     models = "one table for the opponent models " + models;
     prior = "rates pooled over the opponents";
+    if (r.config["learner"].value("formations", false))
+      prior += "; per defence set-up (formation_routines) shrunk toward them by " +
+               std::to_string(static_cast<int>(r.config["learner"].value("prior_kicks", 0.0))) + " kicks";
   } else {
     models = "model hash " + learn::model_hash(r.config, o.opponent);
     prior = "prior " + std::to_string(static_cast<int>(r.config["learner"].value("prior_kicks", 0.0))) + " kicks";
@@ -335,7 +405,12 @@ std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpp
                      rate_text(o.confirm_fixed) + ".";
   nlohmann::ordered_json z;
   for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
-  return learn::opponent_file_text(o.opponent, desc, "zone_routines", z);
+  std::string text = learn::opponent_file_text(o.opponent, desc, "zone_routines", z);
+  if (o.formations.empty()) return text;
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text), f = nlohmann::ordered_json::object();
+  for (const auto& x : o.formations) f[plan::zone_name(x.zone)][x.formation] = {x.routine};
+  j["formation_routines"] = f;
+  return j.dump(2) + "\n";
 }
 
 void write_routine_files(RoutineLearnResult& r, const std::string& dir) {
@@ -360,6 +435,12 @@ std::string format_routine_table(const RoutineLearnResult& r) {
                       i ? "" : rate_text(zr.planner).c_str(), pct(zr.scores[i]).c_str());
         out += line;
       }
+    for (const auto& f : o.formations) {
+      std::snprintf(line, sizeof line, "  %-9s %6s  %-28s %-32s %-32s %s\n", plan::zone_name(f.zone),
+                    std::to_string(f.kicks).c_str(), f.routine.c_str(), rate_text(f.counts).c_str(),
+                    ("against " + f.formation).c_str(), pct(f.score).c_str());
+      out += line;
+    }
     if (o.confirmed)
       out += "  confirmation: table " + rate_text(o.confirm_table) + ", planner " + rate_text(o.confirm_planner) +
              ", fixed:" + o.best_fixed + " " + rate_text(o.confirm_fixed) + "\n";
@@ -390,7 +471,15 @@ json routine_result_json(const RoutineLearnResult& r) {
                            {"fixed", cj(o.confirm_fixed)},     {"won", o.wins},
                            {"lost", o.losses},                 {"p", o.p},
                            {"won_vs_fixed", o.wins_fixed},     {"lost_vs_fixed", o.losses_fixed}};
+    if (!o.formations.empty()) {
+      json fs = json::array();
+      for (const auto& f : o.formations)
+        fs.push_back({{"zone", plan::zone_name(f.zone)}, {"formation", f.formation}, {"kicks", f.kicks},
+                      {"routine", f.routine}, {"score", f.score}, {"screen", cj(f.counts)}});
+      e["formations"] = fs;
+    }
     if (o.chosen) e["zone_routines"] = zone_table_json(o);
+    if (o.chosen && !o.formations.empty()) e["formation_routines"] = formation_table_json(o);
     opps.push_back(e);
   }
   return {{"config", r.config}, {"opponents", opps}};

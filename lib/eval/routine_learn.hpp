@@ -57,6 +57,10 @@ struct RoutineLearnOptions {
   // opponents nobody has a file for: run --initial-action '*=default.json', ssl-plan-freekick's
   // default configuration.
   bool generic = false;
+  // With generic: also per observed defence set-up (plan::observe_formation of each kick's scene
+  // at the command) within each zone, shrunk toward the zone's pooled rate by prior_kicks; entries
+  // whose routine differs from the zone's are written as formation_routines.
+  bool formations = false;
   double alpha = 0.05;
   double min_gain = 0.0;                // [1] over the planner in the confirmation
   // Kicks per opponent of the confirmation; unset: the same as batch.kicks; 0: none (then
@@ -79,12 +83,23 @@ struct ZoneRoutines {
   OutcomeCounts planner;                // the planner's screen counts in the zone
 };
 
+// One (zone, defence set-up) cell of a formation table.
+struct FormationRoutine {
+  plan::Zone zone = plan::Zone::kCentral;
+  std::string formation;               // plan::Formation::key()
+  std::uint64_t kicks = 0;             // screen kicks (all opponents) from the zone against it
+  std::string routine;                 // the best by score
+  OutcomeCounts counts;                // its screen counts there
+  double score = 0;                    // (goals + m * zone rate) / (kicks + m)
+};
+
 struct RoutineLearnOpponent {
   std::string opponent;
   OutcomeCounts planner;                          // screen, all zones
   std::vector<OutcomeCounts> routines;            // screen, per candidate, all zones
   std::string best_fixed;                         // the screen's best single routine
   std::vector<ZoneRoutines> zones;                // zones with screen kicks, in Zone order
+  std::vector<FormationRoutine> formations;       // --formations: where the set-up changes the choice
   OutcomeCounts table_screen;                     // the table's in-sample screen counts (optimistic)
   bool confirmed = false;
   OutcomeCounts confirm_planner, confirm_table, confirm_fixed;

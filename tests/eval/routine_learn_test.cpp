@@ -16,6 +16,8 @@
 #include "core/rng.hpp"
 #include "eval/batch.hpp"
 #include "eval/report.hpp"
+#include "plan/formation.hpp"
+#include "eval/kick_sim.hpp"
 #include "plan/opponent.hpp"
 
 namespace sslkit::eval {
@@ -251,6 +253,75 @@ TEST(EvalLearnRoutines, GenericLearnsOneTableForEveryOpponentFromThePooledRates)
   bo.initial_actions = {g.file, "*=" + g.file};
   EXPECT_THROW(make_batch_config(bo), UsageError);
   fs::remove_all(dir);
+}
+
+// Goal probabilities by the defence set-up a kick starts against (plan::observe_formation of
+// its scene): corner-short scores against three blockers at the ball, side-direct-shot against
+// the others; planner+initial plays what its formation or zone table names.
+class FormationFake : public KickSimulator {
+ public:
+  FormationFake(BatchConfig c) : c_(std::move(c)) {}
+  KickResult play(const KickSetup& k) override {
+    const plan::Formation f = plan::observe_formation(kick_scene(c_, k), c_.rules.field);
+    const std::string zone = plan::zone_name(plan::classify_zone(k.restart, c_.rules.field));
+    std::string r = "planner";
+    if (k.policy->kind == Policy::Kind::kFixed) r = k.policy->routine;
+    if (k.policy->kind == Policy::Kind::kPlannerInitial) {
+      const nlohmann::json& x = c_.extra;
+      const std::string& o = k.opponent->name;
+      if (x.contains("formation_routines") && x["formation_routines"][o].contains(zone) &&
+          x["formation_routines"][o][zone].contains(f.key()))
+        r = x["formation_routines"][o][zone][f.key()][0].get<std::string>();
+      else if (x.contains("zone_routines") && x["zone_routines"][o].contains(zone))
+        r = x["zone_routines"][o][zone][0].get<std::string>();
+    }
+    double p = 0.1;
+    if (r == "corner-short") p = f.blockers == 3 ? 0.8 : 0.2;
+    if (r == "side-direct-shot") p = f.blockers == 3 ? 0.2 : 0.6;
+    KickResult res;
+    res.outcome = Rng(k.kick_seed).uniform() < p ? Outcome::kGoal : Outcome::kSaved;
+    return res;
+  }
+
+ private:
+  BatchConfig c_;
+};
+
+// wall-heavy stands three robots at the ball, zonal one or two: pooled, corner-short wins every
+// zone (0.5 vs 0.4); by set-up, side-direct-shot wherever fewer than three block.
+TEST(EvalLearnRoutines, FormationsLearnTheRoutinePerDefenceSetUpWithinAZone) {
+  RoutineLearnOptions o = options(200);
+  o.candidates = {"corner-short", "side-direct-shot"};
+  o.generic = true;
+  o.formations = true;
+  o.prior_kicks = 10;
+  SimulatorMaker make = [](const BatchConfig& c) -> SimulatorFactory {
+    return [c] { return std::make_unique<FormationFake>(c); };
+  };
+  RoutineLearnResult r = learn_zone_routines(o, make);
+  ASSERT_EQ(r.opponents.size(), 1u);
+  const auto& g = r.opponents[0];
+  for (const auto& zr : g.zones) EXPECT_EQ(zr.routines.at(0), "corner-short") << plan::zone_name(zr.zone);
+  ASSERT_FALSE(g.formations.empty());
+  std::uint64_t kicks = 0;
+  for (const auto& f : g.formations) {
+    EXPECT_EQ(f.routine, "side-direct-shot") << f.formation;
+    EXPECT_NE(f.formation.rfind("b3", 0), 0u) << f.formation;  // three blockers: the zone's own choice
+    kicks += f.kicks;
+  }
+  EXPECT_GT(kicks, 150u);  // most of zonal's 200 kicks
+  ASSERT_TRUE(g.confirmed);
+  EXPECT_GT(g.confirm_table.rate(), 0.6);  // the zone table alone would be ~0.5
+  EXPECT_TRUE(g.chosen) << g.reason;
+  std::string dir = temp_dir("formations");
+  write_routine_files(r, dir);
+  plan::OpponentConfig oc = plan::OpponentConfig::load(dir + "/default.json");
+  ASSERT_FALSE(oc.formation_routines.empty());
+  const auto& first = g.formations.front();
+  EXPECT_EQ(oc.routines_for(first.zone, first.formation)->front(), "side-direct-shot");
+  fs::remove_all(dir);
+  o.generic = false;
+  EXPECT_THROW(learn_zone_routines(o, make), UsageError);
 }
 
 TEST(EvalLearnRoutines, DeterministicForASeedAndAnyThreadCount) {

@@ -43,6 +43,10 @@ Command add_learn_routines(CLI::App& parent) {
   c.app->add_flag("--generic", l.generic,
                   "One table for every opponent (rates pooled over them), written as default.json: for opponents "
                   "without a file of their own (run --initial-action '*=FILE', ssl-plan-freekick's default)");
+  c.app->add_flag("--formations", l.formations,
+                  "With --generic: also per defence set-up seen at the command (blockers at the ball, markers, "
+                  "robots at the defence area, a deep goalie) within each zone, shrunk toward the zone by "
+                  "--prior-kicks (formation_routines)");
   c.app->add_option("--top", l.top, "Routines kept per zone (more than 1: the planner chooses among them)")
       ->check(CLI::Range(1u, 60u))
       ->capture_default_str();
