@@ -544,7 +544,9 @@ TEST(PlanOpponent, ShippedLearnedTablesLeaveTheLiveToolARoutineInEveryZone) {
         FreeKickDomain dom(book, c, rules);
         dom.prepare(s, 0);
         ASSERT_EQ(dom.contexts().size(), 1u) << e.path() << " " << zone_name(z);
-        EXPECT_EQ(book.routines[static_cast<std::size_t>(dom.contexts()[0].routine)].name, c.zone_routines[z][0]);
+        // The formation table's routine for the set-up in front of it, else the zone's.
+        EXPECT_EQ(book.routines[static_cast<std::size_t>(dom.contexts()[0].routine)].name,
+                  c.routines_for(z, observe_formation(s, rules.field).key())->front());
       }
     }
   }

@@ -2,6 +2,7 @@
 // and seed, commands for every frame, plan records, and the error contract.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -101,7 +102,12 @@ TEST(PlanTool, SameInputSameSeedByteIdenticalOutput) {
   // Without --opponent the shipped table for any opponent names the routine from this corner;
   // --opponent none leaves the choice to the search, which matches routines by zone.
   plan::OpponentConfig generic = plan::OpponentConfig::load(std::string(SSLKIT_SOURCE_DIR) + "/data/learned/default.json");
-  EXPECT_NE(a.find("\"routine\":\"" + generic.zone_routines.at(plan::Zone::kCorner).at(0) + "\""), std::string::npos);
+  std::vector<std::string> named = generic.zone_routines.at(plan::Zone::kCorner);  // or one for the set-up seen
+  for (const auto& [formation, routines] : generic.formation_routines[plan::Zone::kCorner]) named.push_back(routines.at(0));
+  const std::size_t at = a.find("\"routine\":\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string chosen = a.substr(at + 11, a.find('"', at + 11) - at - 11);
+  EXPECT_NE(std::find(named.begin(), named.end(), chosen), named.end()) << chosen;
   ASSERT_EQ(sh(base + " --opponent none -o " + dir + "/n.jsonl"), 0);
   EXPECT_NE(slurp(dir + "/n.jsonl").find("\"routine\":\"corner-"), std::string::npos);
   // Binary output of the same run decodes to the same number of envelopes.
