@@ -56,12 +56,38 @@ json formation_table_json(const RoutineLearnOpponent& o) {
   return z;
 }
 
+// Per zone and defence set-up the candidate with the best shrunken rate; kept where it is not the
+// zone's own choice. `formation_of[i]`: kick i's set-up (the same order as the pooled cells).
 std::vector<FormationRoutine> choose_formation_routines(const RoutineLearnOpponent& g, const std::vector<std::string>& candidates,
                                                         const std::vector<const Cell*>& cells,
                                                         const std::vector<plan::Zone>& zone_of,
                                                         const std::vector<std::string>& formation_of,
                                                         const std::vector<std::map<plan::Zone, double>>& pooled,
-                                                        double prior_kicks);
+                                                        double prior_kicks) {
+  std::map<std::pair<plan::Zone, std::string>, std::vector<std::size_t>> kicks;
+  for (std::size_t i = 0; i < zone_of.size(); ++i) kicks[{zone_of[i], formation_of[i]}].push_back(i);
+  std::vector<FormationRoutine> out;
+  for (const auto& [cell, idx] : kicks) {
+    FormationRoutine f;
+    f.zone = cell.first;
+    f.formation = cell.second;
+    f.kicks = idx.size();
+    double best = -1;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      OutcomeCounts n;
+      for (std::size_t i : idx) n.add(cells[k]->kicks[i].outcome);
+      auto it = pooled[k].find(f.zone);
+      const double prior = it == pooled[k].end() ? 0.0 : it->second;
+      const double score = (static_cast<double>(n.goals()) + prior_kicks * prior) / (static_cast<double>(f.kicks) + prior_kicks);
+      if (score > best) best = score, f.routine = candidates[k], f.counts = n, f.score = score;
+    }
+    std::string zone_choice;
+    for (const auto& zr : g.zones)
+      if (zr.zone == f.zone) zone_choice = zr.routines.front();
+    if (f.routine != zone_choice) out.push_back(std::move(f));
+  }
+  return out;
+}
 
 // The generic table: the screen's cells of all opponents end to end (one cell per candidate),
 // chosen with no prior, i.e. by the rates pooled over the opponents.
@@ -109,38 +135,6 @@ RoutineLearnOpponent pool_opponents(const RoutineLearnResult& res, const Report&
   return g;
 }
 
-// Per zone and defence set-up the candidate with the best shrunken rate; kept where it is not the
-// zone's own choice. `formation_of[i]`: kick i's set-up (the same order as the pooled cells).
-std::vector<FormationRoutine> choose_formation_routines(const RoutineLearnOpponent& g, const std::vector<std::string>& candidates,
-                                                        const std::vector<const Cell*>& cells,
-                                                        const std::vector<plan::Zone>& zone_of,
-                                                        const std::vector<std::string>& formation_of,
-                                                        const std::vector<std::map<plan::Zone, double>>& pooled,
-                                                        double prior_kicks) {
-  std::map<std::pair<plan::Zone, std::string>, std::vector<std::size_t>> kicks;
-  for (std::size_t i = 0; i < zone_of.size(); ++i) kicks[{zone_of[i], formation_of[i]}].push_back(i);
-  std::vector<FormationRoutine> out;
-  for (const auto& [cell, idx] : kicks) {
-    FormationRoutine f;
-    f.zone = cell.first;
-    f.formation = cell.second;
-    f.kicks = idx.size();
-    double best = -1;
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      OutcomeCounts n;
-      for (std::size_t i : idx) n.add(cells[k]->kicks[i].outcome);
-      auto it = pooled[k].find(f.zone);
-      const double prior = it == pooled[k].end() ? 0.0 : it->second;
-      const double score = (static_cast<double>(n.goals()) + prior_kicks * prior) / (static_cast<double>(f.kicks) + prior_kicks);
-      if (score > best) best = score, f.routine = candidates[k], f.counts = n, f.score = score;
-    }
-    std::string zone_choice;
-    for (const auto& zr : g.zones)
-      if (zr.zone == f.zone) zone_choice = zr.routines.front();
-    if (f.routine != zone_choice) out.push_back(std::move(f));
-  }
-  return out;
-}
 
 }  // namespace
 

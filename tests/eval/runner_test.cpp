@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -123,12 +124,9 @@ TEST(EvalRunner, KickSetupIsTheSetupTheBatchPlays) {
   ASSERT_EQ(seen.size(), 7u * 3 * 3);
   for (const auto& k : seen) {
     KickSetup x = kick_setup(cfg, static_cast<std::uint32_t>(k.opponent_index), static_cast<std::uint32_t>(k.policy_index), k.index);
-    EXPECT_EQ(x.opponent, k.opponent);
-    EXPECT_EQ(x.policy, k.policy);
+    auto fields = [](const KickSetup& s) { return std::tie(s.opponent, s.policy, s.zone, s.scene_seed, s.kick_seed); };
+    EXPECT_TRUE(fields(x) == fields(k)) << k.index;
     EXPECT_EQ(x.restart, k.restart);
-    EXPECT_EQ(x.zone, k.zone);
-    EXPECT_EQ(x.scene_seed, k.scene_seed);
-    EXPECT_EQ(x.kick_seed, k.kick_seed);
   }
   EXPECT_THROW(kick_setup(cfg, 3, 0, 0), Error);
 }
