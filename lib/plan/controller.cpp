@@ -5,6 +5,7 @@
 
 #include "core/time.hpp"
 #include "model/ball_model.hpp"
+#include "plan/formation.hpp"
 
 namespace sslkit::plan {
 
@@ -399,6 +400,8 @@ Controller::Output Controller::step(const WorldState& world, const Referee* ref,
 
   if (ours_now) {
     if (new_command) {
+      // A restart not seen during STOP: the set-up is observed at the choice.
+      if (phase_ != Phase::kPrepare) planner_.domain().set_formation(std::nullopt);
       counter_ = ref->command_counter();
       counter_valid_ = true;
       t_command_ = us_to_s(static_cast<std::int64_t>(ref->command_timestamp()));
@@ -504,6 +507,8 @@ Controller::Output Controller::step(const WorldState& world, const Referee* ref,
       View w = view(world, ref);
       if (w.s.place_kicker >= 0) kicker_id_ = static_cast<int>(w.s.ours[static_cast<std::size_t>(w.s.place_kicker)].id);
       v = w;
+      // The defence set-up for the learned tables, as the restart is first seen.
+      planner_.domain().set_formation(observe_formation(w.s, opt_.rules.field).key());
     }
     v.s.t = 0;  // the clock starts with the free-kick command
     bool first = !have_decision_;

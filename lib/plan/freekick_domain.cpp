@@ -112,7 +112,9 @@ void FreeKickDomain::prepare(const FkState& s0, int goalie, const std::vector<in
   // The opponent's zone_routines (or formation_routines for the set-up in front of us) name
   // what to play from this zone, wherever the routine was written for (learned offline): they
   // replace the match by zone.
-  const std::string formation = opp_.formation_routines.empty() ? std::string() : observe_formation(s0, f).key();
+  const std::string formation = opp_.formation_routines.empty() ? std::string()
+                                : formation_                    ? *formation_
+                                                                : observe_formation(s0, f).key();
   const bool listed = opp_.routines_for(zone, formation) != nullptr;
   for (std::size_t k = 0; k < book_.routines.size() && ctx_.size() < 1023; ++k) {
     const Routine& r = book_.routines[k];

@@ -16,6 +16,7 @@
 // dominates); weights in Rewards. Rule violations (rules_check.hpp) make a subtask inactive,
 // so its value is -inf and it is never chosen.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -143,6 +144,12 @@ class FreeKickDomain : public Domain<FkState> {
   // Why an action is not active in s ("" if it is); for tests and logs.
   std::string why_inactive(const Action& a, const FkState& s) const;
 
+  // The defence set-up (Formation::key) that formation_routines are looked up with, fixed for a
+  // restart: the controller observes it once, when the restart is first seen, as the tables were
+  // learned on the set-up at the start of a kick (re-observed at the command, after our robots
+  // moved to their STOP positions and markers followed, it changed the routine of 124 of 500
+  // kicks; seed 2017, 100 per opponent). Unset: observed at every choice.
+  void set_formation(std::optional<std::string> key) { formation_ = std::move(key); }
   std::uint64_t rollouts() const { return rollouts_; }
   void reset_rollouts() { rollouts_ = 0; }
   MaxqConfig planner_config(std::uint64_t seed, std::uint64_t max_nodes) const;
@@ -180,6 +187,7 @@ class FreeKickDomain : public Domain<FkState> {
   SearchOptions opt_;
   RaceParams race_;
   std::vector<RoutineContext> ctx_;
+  std::optional<std::string> formation_;
   mutable std::uint64_t rollouts_ = 0;
   // Memo of the last races (Pass and its kickTo ask for the same race from the same state).
   struct Memo {

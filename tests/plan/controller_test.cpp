@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "fk_fixture.hpp"
 
 using namespace sslkit;
@@ -163,6 +165,35 @@ TEST(PlanController, PreparesExecutesAndResolvesAFreeKick) {
   EXPECT_LE(r.max_kick, rules.max_ball_speed + 1e-6);
   EXPECT_NE(std::find(r.phases.begin(), r.phases.end(), "play"), r.phases.end());
   EXPECT_FALSE(r.result.empty()) << "the play resolved";
+}
+
+// A formation table is read with the defence set-up as the restart is first seen: a defender
+// that walks up to the ball during STOP (another set-up, which the table does not list) does not
+// switch the routine at the command, after the teammates formed for it.
+TEST(PlanController, TheSetUpSeenAtTheRestartKeepsItsRoutineAtTheCommand) {
+  RuleSet rules = RuleSet::division_b();
+  RoutineBook book = RoutineBook::load(fk_test::routines_path(), rules);
+  OpponentConfig opp = OpponentConfig::from_json(nlohmann::json::parse(R"({"zone_routines": {"corner": ["corner-short"]},
+      "formation_routines": {"corner": {"b1-m0-w2": ["side-direct-shot"]}}})"), "test");
+  Controller ctl(book, opp, options(rules));
+  Sim sim(rules.field);
+  sim.command(Referee::STOP, Referee::DIRECT_FREE_BLUE);
+  std::vector<std::string> routines;
+  for (int f = 0; f < 90; ++f) {
+    if (f == 30)  // their robot 5 walks to 0.6 m from the ball: "b2-m0-w2" now
+      for (auto& r : *sim.world.mutable_robots())
+        if (r.id().team() == YELLOW && r.id().id() == 5) {
+          const Vec2 b(sim.world.balls(0).pos().x(), sim.world.balls(0).pos().y());
+          r.mutable_pos()->set_x(static_cast<float>(b.x() - 0.6));
+          r.mutable_pos()->set_y(static_cast<float>(b.y()));
+        }
+    if (f == 60) sim.command(Referee::DIRECT_FREE_BLUE);
+    auto out = ctl.step(sim.world, &sim.ref, sim.t);
+    for (const auto& p : out.plans) routines.push_back(p.routine());
+    sim.apply(out.commands, 1.0 / 60);
+  }
+  ASSERT_GE(routines.size(), 1u);  // a record when the routine or first action changes
+  for (const auto& r : routines) EXPECT_EQ(r, "side-direct-shot");
 }
 
 TEST(PlanController, SameInputSameSeedByteIdenticalOutput) {

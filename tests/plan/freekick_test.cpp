@@ -460,6 +460,17 @@ TEST(PlanOpponent, FormationRoutinesTakePrecedenceForTheirSetUpOnly) {
   EXPECT_EQ(names(s), (std::vector<std::string>{"side-direct-shot"}));
   s.theirs[3].pos = Vec2(0.0, -2.0);  // the blocker leaves: "b0-m0-w2" has no entry, the zone's list
   EXPECT_EQ(names(s), (std::vector<std::string>{"corner-short"}));
+  {
+    // A set-up fixed for the restart (the controller's, as first seen) wins over the one observed now.
+    FreeKickDomain dom(su.book, su.opp, su.rules);
+    dom.set_formation("b1-m0-w2");
+    dom.prepare(s, 0);
+    ASSERT_EQ(dom.contexts().size(), 1u);
+    EXPECT_EQ(su.book.routines[static_cast<std::size_t>(dom.contexts()[0].routine)].name, "side-direct-shot");
+    dom.set_formation(std::nullopt);
+    dom.prepare(s, 0);
+    EXPECT_EQ(su.book.routines[static_cast<std::size_t>(dom.contexts()[0].routine)].name, "corner-short");
+  }
   EXPECT_EQ(su.opp.routines_for(Zone::kCorner, "b1-m0-w2")->front(), "side-direct-shot");
   EXPECT_EQ(su.opp.routines_for(Zone::kCorner, "b9")->front(), "corner-short");
   EXPECT_EQ(su.opp.routines_for(Zone::kSide, "b1-m0-w2"), nullptr);
