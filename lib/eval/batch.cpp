@@ -18,6 +18,14 @@ namespace sslkit::eval {
 
 namespace {
 
+// {"corner": ..., "side": ...} from a table keyed by plan::Zone (the file format again).
+template <class T>
+nlohmann::json by_zone_name(const std::map<plan::Zone, T>& m) {
+  nlohmann::json z = nlohmann::json::object();
+  for (const auto& [zone, x] : m) z[plan::zone_name(zone)] = x;
+  return z;
+}
+
 // --initial-action: loads each file with lib/plan's loader (the one ssl-plan-freekick uses),
 // keeps its initial action per opponent model in c.extra["initial_actions"] (so it is part
 // of the report's configuration) and adds the policy planner+initial when missing.
@@ -67,16 +75,8 @@ void add_initial_actions(const BatchOptions& o, BatchConfig& c) {
       if (!oc->initial.role.empty()) e["role"] = oc->initial.role;
       j[opp.name] = e;
     }
-    if (!oc->zone_routines.empty()) {
-      nlohmann::json z = nlohmann::json::object();
-      for (const auto& [zone, pats] : oc->zone_routines) z[plan::zone_name(zone)] = pats;
-      zr[opp.name] = z;
-    }
-    if (!oc->formation_routines.empty()) {
-      nlohmann::json z = nlohmann::json::object();
-      for (const auto& [zone, by] : oc->formation_routines) z[plan::zone_name(zone)] = by;
-      fr[opp.name] = z;
-    }
+    if (!oc->zone_routines.empty()) zr[opp.name] = by_zone_name(oc->zone_routines);
+    if (!oc->formation_routines.empty()) fr[opp.name] = by_zone_name(oc->formation_routines);
   }
   c.extra["initial_actions"] = j;
   // Only when a file has them: reports of initial-action-only batches keep their old form.

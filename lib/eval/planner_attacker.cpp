@@ -54,24 +54,19 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     for (const auto& [name, a] : cfg.extra["initial_actions"].items())
       (*initial)[name] =
           plan::OpponentConfig::from_json(nlohmann::json{{"initial_action", a}}, "initial action of " + name).initial;
-  // ... and their per-zone routine lists (learn-routines), parsed by lib/plan too.
-  auto zone_routines = std::make_shared<std::map<std::string, std::map<plan::Zone, std::vector<std::string>>>>();
-  if (cfg.extra.contains("zone_routines"))
-    for (const auto& [name, z] : cfg.extra["zone_routines"].items())
-      (*zone_routines)[name] =
-          plan::OpponentConfig::from_json(nlohmann::json{{"zone_routines", z}}, "zone routines of " + name).zone_routines;
-  // ... and per zone and defence set-up (learn-routines --formations).
-  auto formation_routines =
-      std::make_shared<std::map<std::string, std::map<plan::Zone, std::map<std::string, std::vector<std::string>>>>>();
-  if (cfg.extra.contains("formation_routines"))
-    for (const auto& [name, z] : cfg.extra["formation_routines"].items())
-      (*formation_routines)[name] = plan::OpponentConfig::from_json(nlohmann::json{{"formation_routines", z}},
-                                                                    "formation routines of " + name)
-                                        .formation_routines;
+  // ... and their routine tables per zone and defence set-up (learn-routines), parsed by lib/plan too.
+  auto tables = std::make_shared<std::map<std::string, plan::OpponentConfig>>();
+  for (const char* key : {"zone_routines", "formation_routines"})
+    if (cfg.extra.contains(key))
+      for (const auto& [name, z] : cfg.extra[key].items()) {
+        plan::OpponentConfig t = plan::OpponentConfig::from_json(nlohmann::json{{key, z}}, std::string(key) + " of " + name);
+        plan::OpponentConfig& into = (*tables)[name];
+        if (!t.zone_routines.empty()) into.zone_routines = std::move(t.zone_routines);
+        if (!t.formation_routines.empty()) into.formation_routines = std::move(t.formation_routines);
+      }
   const RuleSet rules = cfg.rules;
   const bool full_chain = cfg.mode == "full";
-  return [book, rules, initial, zone_routines, formation_routines, full_chain](
-             const KickSetup& k) -> std::unique_ptr<plan::Controller> {
+  return [book, rules, initial, tables, full_chain](const KickSetup& k) -> std::unique_ptr<plan::Controller> {
     plan::OpponentConfig opp;
     opp.name = k.opponent->name;
     if (k.policy->kind == Policy::Kind::kFixed) {
@@ -88,10 +83,10 @@ PlannerFactory make_planner_factory(const BatchConfig& cfg, const std::string& r
     } else if (k.policy->kind == Policy::Kind::kPlannerInitial) {
       auto it = initial->find(k.opponent->name);
       if (it != initial->end()) opp.initial = it->second;
-      auto zt = zone_routines->find(k.opponent->name);
-      if (zt != zone_routines->end()) opp.zone_routines = zt->second;
-      auto ft = formation_routines->find(k.opponent->name);
-      if (ft != formation_routines->end()) opp.formation_routines = ft->second;
+      if (auto t = tables->find(k.opponent->name); t != tables->end()) {
+        opp.zone_routines = t->second.zone_routines;
+        opp.formation_routines = t->second.formation_routines;
+      }
     }
     plan::ControllerOptions co;
     co.team = BLUE;

@@ -43,16 +43,20 @@ Policy fixed(const std::string& routine) {
   return p;
 }
 
-json zone_table_json(const RoutineLearnOpponent& o) {
-  json z = json::object();
+// {"corner": ["routine"], ...}: the zone_routines of an opponent file. J: json for batch
+// configurations and results, ordered_json for the file (zones in Zone order).
+template <class J = json>
+J zone_table_json(const RoutineLearnOpponent& o) {
+  J z = J::object();
   for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
   return z;
 }
 
 // {"corner": {"b3-m0-w2": ["routine"]}, ...}: the formation_routines of an opponent file.
-json formation_table_json(const RoutineLearnOpponent& o) {
-  json z = json::object();
-  for (const auto& f : o.formations) z[plan::zone_name(f.zone)][f.formation] = json::array({f.routine});
+template <class J = json>
+J formation_table_json(const RoutineLearnOpponent& o) {
+  J z = J::object();
+  for (const auto& f : o.formations) z[plan::zone_name(f.zone)][f.formation] = J::array({f.routine});
   return z;
 }
 
@@ -134,7 +138,6 @@ RoutineLearnOpponent pool_opponents(const RoutineLearnResult& res, const Report&
   }
   return g;
 }
-
 
 }  // namespace
 
@@ -307,10 +310,11 @@ RoutineLearnResult learn_zone_routines(const RoutineLearnOptions& o, const Simul
     if (o.generic) {
       const json table = zr[kGenericName];
       zr = json::object();
+      const RoutineLearnOpponent& g = res.opponents.front();
       json fr = json::object();
       for (const auto& opp : base.opponents) {
         zr[opp.name] = table;
-        if (!res.opponents.front().formations.empty()) fr[opp.name] = formation_table_json(res.opponents.front());
+        if (!g.formations.empty()) fr[opp.name] = formation_table_json(g);
       }
       if (!fr.empty()) cc.extra["formation_routines"] = fr;
     }
@@ -397,13 +401,11 @@ std::string routine_file_text(const RoutineLearnResult& r, const RoutineLearnOpp
                      std::to_string(o.wins) + " won / " + std::to_string(o.losses) +
                      " lost, exact one-sided McNemar p = " + pval(o.p) + ") vs fixed:" + o.best_fixed + " " +
                      rate_text(o.confirm_fixed) + ".";
-  nlohmann::ordered_json z;
-  for (const auto& zr : o.zones) z[plan::zone_name(zr.zone)] = zr.routines;
-  std::string text = learn::opponent_file_text(o.opponent, desc, "zone_routines", z);
+  std::string text =
+      learn::opponent_file_text(o.opponent, desc, "zone_routines", zone_table_json<nlohmann::ordered_json>(o));
   if (o.formations.empty()) return text;
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text), f = nlohmann::ordered_json::object();
-  for (const auto& x : o.formations) f[plan::zone_name(x.zone)][x.formation] = {x.routine};
-  j["formation_routines"] = f;
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  j["formation_routines"] = formation_table_json<nlohmann::ordered_json>(o);
   return j.dump(2) + "\n";
 }
 
