@@ -10,10 +10,14 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "eval/batch.hpp"
 #include "eval/defense_model.hpp"
+#include "eval/kick_sim.hpp"
 #include "eval/planner_attacker.hpp"
+#include "plan/formation.hpp"
 
 namespace sslkit::eval {
 namespace {
@@ -204,6 +208,41 @@ TEST(EvalInitialAction, ForcesTheFirstActionDeterministically) {
     EXPECT_TRUE(f[2 + i].chip) << "full chain kick " << i;
   }
   std::remove(lob.c_str());
+}
+
+// planner+initial reads a file's formation_routines (through the batch configuration into the
+// planner): the routine listed for the set-up the kick starts against, the zone's list for any other.
+TEST(EvalInitialAction, FormationRoutinesPickTheRoutineForTheSetUpInFront) {
+  BatchOptions o = full_options("planner", 1);
+  o.fast = true;
+  o.opponents = {"builtin:wall-heavy"};
+  const BatchConfig probe = make_batch_config(o);
+  const KickSetup k = kick_setup(probe, 0, 0, 0);
+  const std::string zone = plan::zone_name(plan::classify_zone(k.restart, probe.rules.field));
+  const std::string key = plan::observe_formation(kick_scene(probe, k), probe.rules.field).key();
+  auto first_routine = [&](const std::string& formation) {
+    const nlohmann::json f = {{"name", "wall-heavy"},
+                              {"zone_routines", {{zone, {"corner-short"}}}},
+                              {"formation_routines", {{zone, {{formation, {"side-direct-shot"}}}}}}};
+    const std::string path = write_file("formation.json", f.dump()), trace = path + ".trace";
+    BatchOptions b = o;
+    b.policies = "planner+initial";
+    b.initial_actions = {path};
+    kick_trace_open(trace);
+    run_evaluation(b);
+    kick_trace_commit();
+    std::ifstream in(trace);
+    std::string line, routine;
+    while (routine.empty() && std::getline(in, line)) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (j["kind"] == "plan") routine = j["r"].get<std::string>();
+    }
+    std::remove(path.c_str());
+    std::remove(trace.c_str());
+    return routine;
+  };
+  EXPECT_EQ(first_routine(key), "side-direct-shot") << zone << " " << key;
+  EXPECT_EQ(first_routine("b9-m9-w9"), "corner-short");
 }
 
 TEST(EvalInitialAction, WithoutAnActionForTheOpponentItPlaysAsThePlanner) {
